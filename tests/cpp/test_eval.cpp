@@ -192,3 +192,35 @@ TEST_CASE("parameters of a graph with an empty array (a gradient without keys) e
   Maps m = ev.evaluate(o, p);
   CHECK(m.get("basecolor").abs().max().item<double>() == 0.0);  // no keys: black
 }
+
+TEST_CASE("every node evaluates a batch of parameter sets as it evaluates each alone", "[eval][batch]") {
+  for (const NodeType* t : Registry::global().types()) {
+    INFO("node type " << t->name);
+    Graph g = mgtest::harness(t->name);
+    ParameterSet base = parameters_of(g, true);
+    // Row 0 keeps the harness values; row 1 moves every continuous parameter a tenth of its range
+    // towards the middle, so kernels must broadcast (B, n) parameters against (1, ...) grids.
+    ParameterSet batch;
+    for (const auto& [k, v] : base.values) {
+      const auto slash = k.find('/');
+      const Node* n = g.find(k.substr(0, slash));
+      const ParamDef* d = Registry::global().at(n->type).find_param(k.substr(slash + 1));
+      at::Tensor lo = at::full_like(v, d->min), hi = at::full_like(v, d->max);
+      at::Tensor moved = v + 0.1 * ((lo + hi) * 0.5 - v).clamp(-0.5 * (d->max - d->min), 0.5 * (d->max - d->min));
+      batch.values[k] = at::cat({v, moved}, 0);
+    }
+    Evaluator ev(g);
+    Maps together = ev.evaluate(at_res(32), batch);
+    for (std::int64_t b = 0; b < 2; ++b) {
+      ParameterSet one;
+      for (const auto& [k, v] : batch.values) one.values[k] = v.narrow(0, b, 1);
+      Maps single = ev.evaluate(at_res(32), one);
+      for (const auto& u : Maps::usages()) {
+        at::Tensor a = together.get(u);
+        if (!a.defined()) continue;
+        INFO("map " << u << " row " << b);
+        CHECK((a.narrow(0, b, 1) - single.get(u)).abs().max().item<double>() < 1e-4);
+      }
+    }
+  }
+}

@@ -163,6 +163,19 @@ Evaluator::Impl::Run Evaluator::Impl::run(const EvalOptions& opts, const Paramet
   return r;
 }
 
+// A kernel's own failure (a torch shape error, say) is reported with the node it happened in.
+static void call_kernel(const PlannedNode& pn, NodeContext& ctx) {
+  try {
+    pn.type->kernel(ctx);
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& e) {
+    std::string what = e.what();
+    if (auto nl = what.find('\n'); nl != std::string::npos) what.resize(nl);  // drop torch's backtrace
+    throw EvalError(fmt::format("node '{}' ({}) at batch {}: {}", ctx.node_id, pn.type->name, ctx.batch, what));
+  }
+}
+
 // Runs one node. Kernels see discrete parameters as plain numbers, so where they differ across the
 // batch the batch is split into groups of equal discrete values, each run separately, and the
 // results put back in batch order (index_select keeps autograd intact).
@@ -214,7 +227,7 @@ void Evaluator::Impl::run_node(const PlannedNode& pn, NodeContext& ctx,
   }
   if (groups.size() == 1) {
     set_discrete(ctx, 0);
-    pn.type->kernel(ctx);
+    call_kernel(pn, ctx);
     check_outputs(ctx);
     return;
   }
@@ -230,7 +243,7 @@ void Evaluator::Impl::run_node(const PlannedNode& pn, NodeContext& ctx,
       if (in.defined()) in = (in.size(0) == 1 ? in.expand({B, in.size(1), in.size(2), in.size(3)}) : in).index_select(0, idx);
     for (auto& [name, v] : sub.continuous) v = v.index_select(0, idx);
     set_discrete(sub, rows.front());
-    pn.type->kernel(sub);
+    call_kernel(pn, sub);
     check_outputs(sub);
     parts.push_back(std::move(sub.outputs));
     order.insert(order.end(), rows.begin(), rows.end());

@@ -29,7 +29,7 @@ Cells alternate(const at::Tensor& x, const at::Tensor& share, std::int64_t count
   at::Tensor first = in_pair < s;
   at::Tensor index = pair * 2.0 + at::where(first, at::zeros_like(x), at::ones_like(x));
   at::Tensor local = at::where(first, in_pair / s, (in_pair - s) / (2.0 - s));
-  at::Tensor size = at::where(first, s.expand_as(x), (2.0 - s).expand_as(x));
+  at::Tensor size = at::where(first, s, 2.0 - s);  // broadcasts: s is (B, 1), x may be (1, n)
   return {index, local, size};
 }
 
