@@ -25,6 +25,9 @@ void bind_tensors(py::module_& m, GraphClass& graph);
 /// Binds the losses, the optimiser and the safetensors / plot helpers.
 void bind_optim(py::module_& m);
 
+/// Binds the encoders and the dataset pipeline (build_dataset, merge_datasets, _DatasetReader).
+void bind_dataset(py::module_& m);
+
 /// Binds the Substance importer: import_sbs and import_sbs_report.
 void bind_sbs(py::module_& m);
 

@@ -21,6 +21,9 @@ void add_corpus_command(CLI::App& app);
 /// Registers `optimize GRAPH --target IMG -o DIR [--steps N] [--res R] [--loss L] [--vgg-weights F] ...`.
 void add_optimize_command(CLI::App& app);
 
+/// Registers `dataset build | merge | stats`.
+void add_dataset_command(CLI::App& app);
+
 /// Loads a graph from .json, or imports it from .sbs (strict unless lenient; the import report's
 /// substitutions are printed to stderr). Throws like Graph::load / load_sbs.
 Graph load_any_graph(const std::string& path, bool lenient);

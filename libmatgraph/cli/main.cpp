@@ -7,7 +7,7 @@
 #include "matgraph/core.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"matgraph: procedural material node graphs (import, validate, evaluate, render, optimize)"};
+  CLI::App app{"matgraph: procedural material node graphs (import, validate, evaluate, render, optimize, datasets)"};
   app.set_version_flag("--version", std::string("matgraph ") + matgraph::version());
   app.require_subcommand(1);
   int threads = 0;
@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   matgraph::cli::add_import_command(app);
   matgraph::cli::add_corpus_command(app);
   matgraph::cli::add_optimize_command(app);
+  matgraph::cli::add_dataset_command(app);
   app.parse_complete_callback([&] { matgraph::set_num_threads(threads); });
   try {
     app.parse(argc, argv);

@@ -27,6 +27,11 @@ from ._core import (
     SbsImportError,
     ValidationError,
     __version__,
+    build_dataset,
+    encode,
+    encoder_names,
+    merge_datasets,
+    retrieval_recall,
     contact_sheet,
     evaluate_batch,
     import_sbs,
@@ -49,6 +54,7 @@ from ._core import (
     write_safetensors,
 )
 from ._registry import node_type, node_types
+from .dataset import Dataset
 
 # Public names live in `matgraph`, not in the private compiled module (docs, repr, pickling).
 Graph.__module__ = __name__
@@ -81,6 +87,13 @@ __all__ = [
     "loss",
     "loss_names",
     "prepare_target",
+    # datasets and condition vectors
+    "Dataset",
+    "build_dataset",
+    "merge_datasets",
+    "encode",
+    "encoder_names",
+    "retrieval_recall",
     # images and files
     "read_safetensors",
     "write_safetensors",

@@ -224,3 +224,33 @@ TEST_CASE("every node evaluates a batch of parameter sets as it evaluates each a
     }
   }
 }
+
+TEST_CASE("every node gives finite maps of the right shape at the ends of its parameter ranges", "[eval][ranges]") {
+  // Datasets augment parameters up to their range limits: ints at their minimum (maxima can be
+  // very costly: thousands of strokes) and floats at both ends must still evaluate.
+  EvalOptions o = at_res(32);
+  for (const NodeType* t : Registry::global().types()) {
+    Graph g = mgtest::harness(t->name);
+    const Node* self = nullptr;
+    for (const Node& n : g.nodes())
+      if (n.type == t->name) self = &n;
+    REQUIRE(self);
+    const std::string id = self->id;
+    for (const ParamDef& d : t->params) {
+      if (d.type != ParamType::Int && d.type != ParamType::Float) continue;
+      for (int end = 0; end < (d.type == ParamType::Float ? 2 : 1); ++end) {
+        INFO("node type " << t->name << " parameter " << d.name << (end ? " at max" : " at min"));
+        Graph h = g;
+        const double v = end ? d.max : d.min;
+        h.set_param(id, d.name, d.type == ParamType::Int ? ParamValue{ParamType::Int, std::vector<double>(d.width, v)} : ParamValue::real(v));
+        Maps m = Evaluator(h).evaluate(o);
+        for (const auto& u : Maps::usages()) {
+          at::Tensor a = m.get(u);
+          if (!a.defined()) continue;
+          CHECK(a.size(2) == 32);
+          CHECK(at::isfinite(a).all().item<bool>());
+        }
+      }
+    }
+  }
+}

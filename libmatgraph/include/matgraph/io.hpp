@@ -5,6 +5,7 @@
 
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "matgraph/eval.hpp"
@@ -73,5 +74,11 @@ struct PlotSeries {
 /// a legend when any series has a label, a log-scaled y axis when `log_y` (values <= 0 skipped).
 MATGRAPH_API at::Tensor line_plot(const std::vector<PlotSeries>& series, const std::string& title = "",
                                   bool log_y = false, int width = 640, int height = 400);
+
+/// Draws one horizontal bar per (label, value) into a 3 x H x W picture (H grows with the number of
+/// bars: 18 px each), the value written after each bar: node-type frequencies, histograms.
+/// Error if a value is negative or not finite, or there are more than 400 bars.
+MATGRAPH_API at::Tensor bar_chart(const std::vector<std::pair<std::string, double>>& bars, const std::string& title = "",
+                                  int width = 720);
 
 }  // namespace matgraph

@@ -11,3 +11,5 @@
 #include "matgraph/sbs.hpp"
 #include "matgraph/losses.hpp"
 #include "matgraph/optim.hpp"
+#include "matgraph/encode.hpp"
+#include "matgraph/dataset.hpp"

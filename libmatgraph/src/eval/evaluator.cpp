@@ -196,7 +196,9 @@ void Evaluator::Impl::run_node(const PlannedNode& pn, NodeContext& ctx,
     for (std::size_t s = 0; s < c.outputs.size(); ++s) {
       at::Tensor& o = c.outputs[s];
       if (!o.defined() || o.dim() != 4 || o.size(2) != c.res || o.size(3) != c.res)
-        throw EvalError(fmt::format("node '{}' ({}): output {} has a wrong shape", c.node_id, pn.type->name, s));
+        throw EvalError(fmt::format("node '{}' ({}): output {} has shape [{}], expected [{}, C, {}, {}]", c.node_id,
+                                    pn.type->name, s, o.defined() ? fmt::format("{}", fmt::join(o.sizes(), ", ")) : "undefined",
+                                    c.batch, c.res, c.res));
       if (o.size(0) == 1 && c.batch > 1) o = o.expand({c.batch, o.size(1), o.size(2), o.size(3)});
       if (o.scalar_type() != c.dtype) o = o.to(c.dtype);
     }

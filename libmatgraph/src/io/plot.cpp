@@ -116,4 +116,34 @@ at::Tensor line_plot(const std::vector<PlotSeries>& series, const std::string& t
   return img;
 }
 
+at::Tensor bar_chart(const std::vector<std::pair<std::string, double>>& bars, const std::string& title, int width) {
+  if (bars.size() > 400) throw Error(fmt::format("bar_chart: {} bars (at most 400)", bars.size()));
+  if (width < 240 || width > 8192) throw Error(fmt::format("bar_chart: width {} outside 240..8192", width));
+  double hi = 0.0;
+  for (const auto& [label, v] : bars) {
+    if (!std::isfinite(v) || v < 0.0) throw Error(fmt::format("bar_chart: bar '{}' has value {}", label, v));
+    hi = std::max(hi, v);
+  }
+  const int row = 18, top = title.empty() ? 8 : 30, left = 230, right = 90;
+  const int height = top + row * static_cast<int>(std::max<std::size_t>(bars.size(), 1)) + 8;
+  Canvas cv(at::ones({3, height, width}, at::kFloat));
+  const float bar[3] = {0.12f, 0.47f, 0.71f}, grey[3] = {0.55f, 0.55f, 0.55f};
+  std::vector<std::tuple<int, int, std::string>> texts;
+  if (!title.empty()) texts.emplace_back(8, 20, title);
+  const int pw = width - left - right;
+  for (std::size_t i = 0; i < bars.size(); ++i) {
+    const int y0 = top + row * static_cast<int>(i);
+    const int len = hi > 0 ? static_cast<int>(std::lround(pw * bars[i].second / hi)) : 0;
+    for (int y = y0 + 3; y < y0 + row - 3; ++y) cv.line(left, y, left + len, y, bar, 0);
+    std::string label = bars[i].first;
+    if (label.size() > 34) label = label.substr(0, 33) + "~";
+    texts.emplace_back(6, y0 + row - 5, label);
+    texts.emplace_back(left + len + 6, y0 + row - 5, tick(bars[i].second));
+  }
+  cv.line(left, top, left, height - 8, grey, 0);
+  at::Tensor img = cv.img;
+  io_detail::draw_text(img, texts, 12, "bar chart");
+  return img;
+}
+
 }  // namespace matgraph

@@ -118,7 +118,7 @@ at::Tensor scratches_height(NodeContext& c) {
   const std::int64_t B = c.batch, R = render_res(c.res);
   const std::int64_t n1 = c.i("spline_number"), n2 = c.i("scratches_amount");
   const std::int64_t N = n1 + n2;
-  if (N == 0) return at::zeros({B, 1, R, R}, o);
+  if (N == 0) return at::zeros({B, 1, c.res, c.res}, o);  // (the output resolution, not the drawing one)
   auto col = [&](const char* name) { return c.f(name).view({-1, 1}).expand({B, 1}); };
   const std::int64_t sd = c.seed();
   at::Tensor is_long = (at::arange(N, o) < static_cast<double>(n1)).to(o.dtype()).view({1, N});

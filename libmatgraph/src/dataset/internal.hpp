@@ -1,0 +1,72 @@
+#pragma once
+// Internal to the dataset area: hashing, random draws and the on-disk part format shared by the
+// build, merge and reader files.
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "matgraph/dataset.hpp"
+
+namespace matgraph::dataset_detail {
+
+/// FNV-1a 64-bit hash, chained with `h`.
+inline std::uint64_t fnv1a(const std::string& s, std::uint64_t h = 1469598103934665603ull) {
+  for (unsigned char c : s) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+/// A well-mixed 64-bit value from two (splitmix64 of their combination).
+inline std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
+  std::uint64_t z = a ^ (b + 0x9E3779B97F4A7C15ull + (a << 6) + (a >> 2));
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+/// A platform-independent random source (std distributions differ across standard libraries).
+class Rng {
+ public:
+  explicit Rng(std::uint64_t seed) : s_(seed) {}
+  std::uint64_t next() { return s_ = mix(s_, 0x2545F4914F6CDD1Dull); }
+  double uniform() { return (static_cast<double>(next() >> 11) + 0.5) / 9007199254740992.0; }  // (0, 1)
+  double normal();
+  std::uint64_t below(std::uint64_t n) { return n == 0 ? 0 : next() % n; }
+
+ private:
+  std::uint64_t s_;
+};
+
+/// True for the output usages a dataset keeps.
+bool is_pbr_usage(const std::string& usage);
+
+}  // namespace matgraph::dataset_detail
+
+namespace matgraph::dataset_detail {
+
+/// Writes a text file atomically (a temporary beside it, then rename); IoError on failure.
+void write_text_atomic(const std::string& path, const std::string& text);
+/// Reads a whole text file; IoError if it cannot be read.
+std::string read_text(const std::string& path);
+
+/// Names inside a dataset folder.
+inline const char* kManifest = "manifest.json";
+inline const char* kBuildFile = "build.json";
+inline const char* kPartsDir = "parts";
+
+/// File stem of a unit's part ("parts/00012-brick_wall_clean").
+std::string part_stem(std::int64_t unit, const std::string& base_id);
+
+}  // namespace matgraph::dataset_detail
+
+namespace matgraph::dataset_detail {
+/// The manifest of a build (build.json content) and its finished parts' summaries.
+nlohmann::ordered_json make_manifest(const nlohmann::ordered_json& build, const std::vector<nlohmann::ordered_json>& parts,
+                                     bool complete);
+/// A JSON file; IoError / ParseError naming it.
+nlohmann::ordered_json read_json(const std::string& path);
+}  // namespace matgraph::dataset_detail
