@@ -14,17 +14,17 @@ namespace matgraph::encode_detail {
 namespace {
 
 constexpr std::int64_t kSize = 128;     // working resolution
-constexpr int kLevels = 5;              // pyramid levels for the gradient energies: 128 .. 8 px
+constexpr int kLevels = 5;              // octaves of the gradient energies: spacing 1 .. 16 px
 constexpr int kBands = 8;               // radial spectrum bands
 constexpr int kAngles = 4;              // angular spectrum bins
 constexpr std::int64_t kNetChannels = 12;
 constexpr int kNetLayers = 3;
 constexpr std::int64_t kGram = kNetChannels * (kNetChannels + 1) / 2;
 
-// Block weights: each block's typical spread across materials is brought to a similar size, with
-// colour counted twice (the blocks were weighed on the dataset of issue 5; see docs/dataset.md).
-constexpr double kColourWeight = 4.0, kHistWeight = 1.5, kEnergyWeight = 0.25, kSpectrumWeight = 0.25,
-                 kGramWeight = 1.0;
+// Block weights: set so that each block contributes a similar share of the distance between
+// different materials, then adjusted by leave-one-out retrieval on a small dataset (docs/dataset.md).
+constexpr double kColourWeight = 0.9, kHistWeight = 0.5, kEnergyWeight = 0.65, kSpectrumWeight = 1.0,
+                 kGramWeight = 3.0;
 
 // Machine-independent normal draws (splitmix64 + Box-Muller), so the fixed network is the same
 // everywhere regardless of the torch version's generators.
@@ -54,8 +54,17 @@ at::Tensor conv_weights(std::int64_t out_c, std::int64_t in_c, std::uint64_t see
   return t * static_cast<float>(std::sqrt(2.0 / static_cast<double>(in_c * 9)));  // He scaling
 }
 
-at::Tensor circular_conv(const at::Tensor& x, const at::Tensor& w) {
-  return at::conv2d(at::pad(x, {1, 1, 1, 1}, "circular"), w);
+// 3 x 3 convolution with dilation d and circular padding (shift-equivariant).
+at::Tensor circular_conv(const at::Tensor& x, const at::Tensor& w, std::int64_t d) {
+  return at::conv2d(at::pad(x, {d, d, d, d}, "circular"), w, at::Tensor(), at::IntArrayRef{1, 1}, at::IntArrayRef{0, 0},
+                    at::IntArrayRef{d, d});
+}
+
+// A 2 x 2 box average at spacing d (circular): applied at d = 1, 2, 4, ... it gives the octave
+// pyramid's smoothing without subsampling, so every level stays exactly shift-equivariant.
+at::Tensor box2(const at::Tensor& x, std::int64_t d) {
+  at::Tensor h = (x + at::roll(x, {d}, {3})) * 0.5;
+  return (h + at::roll(h, {d}, {2})) * 0.5;
 }
 
 // The upper triangle (diagonal included) of B x C x C matrices: B x C(C+1)/2.
@@ -121,16 +130,21 @@ class TextureDescriptor final : public Encoder {
     return at::clamp(x, 0.0, 1.0);
   }
 
-  // Lab means and spreads, luminance quantiles, mean chroma and the chroma-weighted mean hue.
+  // Colour statistics, mostly relative to the mean luminance so that a brighter or dimmer light
+  // moves only the first number: mean L; L quantiles and spread over mean L; chromaticity (a, b
+  // means and spreads over mean L); chroma over mean L; the chroma-weighted mean hue direction.
   static at::Tensor colour_block(const at::Tensor& L, const at::Tensor& ab) {
     const std::int64_t B = L.size(0);
-    at::Tensor lab = at::cat({L, ab}, 1).flatten(2);  // B x 3 x N
-    at::Tensor mean = lab.mean(2), sd = at::sqrt(lab.var(2, false) + 1e-10);
-    at::Tensor q = at::quantile(L.view({B, -1}), at::tensor({0.1, 0.5, 0.9}, L.options()), 1).transpose(0, 1);
+    at::Tensor l = L.view({B, -1});
+    at::Tensor lm = l.mean(1, true), norm = lm + 0.05;
+    at::Tensor q = at::quantile(l, at::tensor({0.1, 0.5, 0.9}, L.options()), 1).transpose(0, 1) / norm;
+    at::Tensor sd = at::sqrt(l.var(1, false, true) + 1e-10) / norm;
     at::Tensor a = ab.narrow(1, 0, 1).flatten(1), b = ab.narrow(1, 1, 1).flatten(1);
     at::Tensor chroma = at::sqrt(a * a + b * b + 1e-10);
+    at::Tensor chrom = at::cat({a.mean(1, true), b.mean(1, true), at::sqrt(a.var(1, false, true) + 1e-10),
+                                at::sqrt(b.var(1, false, true) + 1e-10), chroma.mean(1, true)}, 1) / norm;
     at::Tensor hue = at::stack({a.sum(1), b.sum(1)}, 1) / (chroma.sum(1, true) + 1e-6);  // mean unit hue x chroma share
-    return at::cat({mean, sd, q, chroma.mean(1, true), hue}, 1);  // 12
+    return at::cat({lm * 2.0, q, sd, chrom, hue}, 1);  // 12
   }
 
   // Shares of pixels by hue (8 sectors, chromatic pixels) or achromatic, and a luminance histogram.
@@ -141,7 +155,9 @@ class TextureDescriptor final : public Encoder {
     at::Tensor sector = at::floor(at::remainder(at::atan2(b, a), 2.0 * M_PI) / (2.0 * M_PI) * 8.0).clamp(0, 7).to(at::kLong);
     at::Tensor bin = at::where(chroma > 0.08, sector, at::full_like(sector, 8));
     at::Tensor hue = at::zeros({B, 9}, L.options()).scatter_add_(1, bin, at::ones_like(chroma)) / static_cast<double>(a.size(1));
-    at::Tensor lbin = at::floor(L.flatten(1).clamp(0.0, 0.9999) * 8.0).to(at::kLong);
+    // Luminance relative to its mean (0 .. 2 in 8 bins), so the histogram does not slide with the light.
+    at::Tensor rel = L.flatten(1) / (L.flatten(1).mean(1, true) + 1e-3);
+    at::Tensor lbin = at::floor(rel.clamp(0.0, 1.9999) * 4.0).to(at::kLong);
     at::Tensor lum = at::zeros({B, 8}, L.options()).scatter_add_(1, lbin, at::ones_like(chroma)) / static_cast<double>(a.size(1));
     return at::cat({hue, lum}, 1);  // 17
   }
@@ -150,11 +166,12 @@ class TextureDescriptor final : public Encoder {
   static at::Tensor energy_block(at::Tensor Ln) {
     std::vector<at::Tensor> e;
     for (int l = 0; l < kLevels; ++l) {
-      at::Tensor dx = at::roll(Ln, {-1}, {3}) - Ln, dy = at::roll(Ln, {-1}, {2}) - Ln;
+      const std::int64_t d = std::int64_t{1} << l;  // differences at the level's spacing
+      at::Tensor dx = at::roll(Ln, {-d}, {3}) - Ln, dy = at::roll(Ln, {-d}, {2}) - Ln;
       at::Tensor d1 = (dx + dy) * M_SQRT1_2, d2 = (dx - dy) * M_SQRT1_2;
-      at::Tensor lap = at::roll(Ln, {1}, {3}) + at::roll(Ln, {-1}, {3}) + at::roll(Ln, {1}, {2}) + at::roll(Ln, {-1}, {2}) - 4.0 * Ln;
+      at::Tensor lap = at::roll(Ln, {d}, {3}) + at::roll(Ln, {-d}, {3}) + at::roll(Ln, {d}, {2}) + at::roll(Ln, {-d}, {2}) - 4.0 * Ln;
       for (const at::Tensor& r : {dx, dy, d1, d2, lap}) e.push_back(at::log(r.pow(2).mean({1, 2, 3}) + 1e-4));
-      if (l + 1 < kLevels) Ln = at::avg_pool2d(Ln, {2, 2});
+      if (l + 1 < kLevels) Ln = box2(Ln, d);
     }
     return at::stack(e, 1);  // 25
   }
@@ -186,11 +203,12 @@ class TextureDescriptor final : public Encoder {
     x = x / (sd + 0.02);
     std::vector<at::Tensor> out;
     for (int l = 0; l < kNetLayers; ++l) {
-      x = at::relu(circular_conv(x, weights_[static_cast<std::size_t>(l)]));
+      const std::int64_t d = std::int64_t{1} << l;  // dilation in place of pooling (shift-equivariant)
+      x = at::relu(circular_conv(x, weights_[static_cast<std::size_t>(l)], d));
       at::Tensor g = upper(gram_matrix(x));
       g = signed_sqrt(g);
       out.push_back(g / (g.norm(2, {1}, true) + 1e-8) / std::sqrt(static_cast<double>(kNetLayers)));
-      if (l + 1 < kNetLayers) x = at::avg_pool2d(x, {2, 2});
+      if (l + 1 < kNetLayers) x = box2(x, d);
     }
     return at::cat(out, 1);  // 3 x 78
   }
