@@ -33,6 +33,11 @@ add_test(NAME cli.optimize COMMAND ${CMAKE_COMMAND}
   -DCLI=$<TARGET_FILE:matgraph_cli> -DGRAPH=${PROJECT_SOURCE_DIR}/examples/graphs/wood.json
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-optimize -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/optimize.cmake)
 
+# Building, merging and inspecting a dataset from the command line.
+add_test(NAME cli.dataset COMMAND ${CMAKE_COMMAND}
+  -DCLI=$<TARGET_FILE:matgraph_cli> -DSOURCES=${PROJECT_SOURCE_DIR}/examples/graphs
+  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-dataset -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/dataset.cmake)
+
 # The C++ example fits a parameter back to its own render.
 add_test(NAME example.cpp COMMAND matgraph_example_cpp ${PROJECT_SOURCE_DIR}/examples/graphs/tiles.json)
 
