@@ -13,6 +13,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <mutex>
 #include <set>
 #include <thread>
@@ -210,6 +211,35 @@ json settings_of(const DatasetOptions& o, const Plan& p, const Encoder& enc) {
   return s;
 }
 
+// The de-duplication features of kept samples, in one growing matrix, so that the mean squared
+// difference of a candidate to all of them is one matrix-vector product.
+class FeatureBank {
+ public:
+  void add(const at::Tensor& f) {  // 1 x F
+    if (!buf_.defined()) {
+      buf_ = at::empty({64, f.size(1)}, f.options());
+      sq_ = at::empty({64}, f.options());
+    } else if (n_ == buf_.size(0)) {
+      buf_ = at::cat({buf_, at::empty_like(buf_)}, 0);
+      sq_ = at::cat({sq_, at::empty_like(sq_)}, 0);
+    }
+    buf_[n_].copy_(f[0]);
+    sq_[n_] = f.pow(2).sum();
+    ++n_;
+  }
+  // The smallest mean squared difference to a kept feature (infinity when there is none).
+  double min_mse(const at::Tensor& f) const {
+    if (n_ == 0) return std::numeric_limits<double>::infinity();
+    at::Tensor k = buf_.narrow(0, 0, n_);
+    at::Tensor d = (sq_.narrow(0, 0, n_) + f.pow(2).sum() - 2.0 * at::mv(k, f[0])) / static_cast<double>(f.size(1));
+    return d.min().item<double>();
+  }
+
+ private:
+  at::Tensor buf_, sq_;
+  std::int64_t n_ = 0;
+};
+
 struct UnitResult {
   json part;  // the part's summary (counts, graphs)
   std::int64_t samples = 0, train = 0, val = 0, variations = 0;
@@ -232,8 +262,8 @@ class UnitBuilder {
       c[k] = 0;
     std::vector<json> lines_train, lines_val;
     std::vector<at::Tensor> cond_train, cond_val, img_train, img_val;
-    std::vector<at::Tensor> kept_features;  // dedup features of kept samples, each 1 x F
-    std::vector<at::Tensor> split_first;    // dedup features of each kept split graph's own values
+    FeatureBank kept_features;  // dedup features of kept samples
+    FeatureBank split_first;    // dedup features of each kept split graph's own values
     json graphs = json::array();
     EvalOptions eo;
     eo.resolution = o_.resolution;
@@ -260,7 +290,10 @@ class UnitBuilder {
         }
         c["variations rendered"] += n;
         at::Tensor feat = at::cat({maps.basecolor, maps.normal, maps.roughness, maps.metallic}, 1).to(at::kFloat);
-        feat = at::adaptive_avg_pool2d(feat, {32, 32}).flatten(1);  // n x 8192
+        // Maps compared at the build resolution (area-averaged down to 128 px at most, for memory).
+        const std::int64_t dr = std::min<std::int64_t>(o_.resolution, 128);
+        if (feat.size(-1) != dr) feat = at::adaptive_avg_pool2d(feat, {dr, dr});
+        feat = feat.flatten(1);  // n x 8 dr^2
         std::vector<std::int64_t> keep;
         for (int i = 0; i < n; ++i) {
           const int v = start + i;
@@ -274,18 +307,18 @@ class UnitBuilder {
             continue;
           }
           if (v == 0) {  // the split graph itself: a duplicate of another split graph drops the whole split
-            if (is_duplicate(f, split_first)) {
+            if (split_first.min_mse(f) < o_.dedup_threshold) {
               ++c["split duplicates"];
               split_dup = true;
               break;
             }
-            split_first.push_back(f);
+            split_first.add(f);
           }
-          if (is_duplicate(f, kept_features)) {
+          if (kept_features.min_mse(f) < o_.dedup_threshold) {
             ++c["dropped duplicates"];
             continue;
           }
-          kept_features.push_back(f);
+          kept_features.add(f);
           keep.push_back(i);
         }
         if (!keep.empty()) {
@@ -391,18 +424,6 @@ class UnitBuilder {
       if ((x.amax(2) - x.amin(2)).max().item<double>() > 2e-3) return false;  // something varies
     }
     return true;  // every map constant
-  }
-
-  bool is_duplicate(const at::Tensor& f, const std::vector<at::Tensor>& kept) const {
-    if (kept.empty() || o_.dedup_threshold <= 0.0) return false;
-    // Compare against the kept ones in blocks (mean squared difference over all map values).
-    for (std::size_t s = 0; s < kept.size(); s += 256) {
-      const std::size_t e = std::min(kept.size(), s + 256);
-      at::Tensor block = at::cat(std::vector<at::Tensor>(kept.begin() + static_cast<std::ptrdiff_t>(s), kept.begin() + static_cast<std::ptrdiff_t>(e)), 0);
-      at::Tensor mse = (block - f).pow(2).mean(1);
-      if (mse.min().item<double>() < o_.dedup_threshold) return true;
-    }
-    return false;
   }
 
   const DatasetOptions& o_;
