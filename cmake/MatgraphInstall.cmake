@@ -8,6 +8,8 @@ install(TARGETS matgraph matgraph_c EXPORT matgraphTargets
 install(TARGETS matgraph_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/libmatgraph/include/matgraph
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The project's own base graphs for datasets (matgraph dataset build --sources <datadir>/matgraph/base_graphs).
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/libmatgraph/data/base_graphs DESTINATION ${CMAKE_INSTALL_DATADIR}/matgraph)
 install(FILES ${PROJECT_BINARY_DIR}/include/matgraph/version.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/matgraph)
 install(FILES ${PROJECT_SOURCE_DIR}/bindings/c/matgraph.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

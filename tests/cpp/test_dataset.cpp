@@ -446,7 +446,7 @@ TEST_CASE("a dataset build: counts, de-duplication, topology split, readable sam
   fs::remove_all(dup);
   DatasetOptions d = small_options(dup.string());
   d.augment.alpha_float = d.augment.beta_float = d.augment.alpha_int = d.augment.beta_int = 1e-6;
-  d.augment.vary_seed = false;
+  d.vary_seeds = false;
   DatasetCounts dc = build_dataset(d);
   CHECK(dc.samples == 5);  // one per graph
   CHECK(dc.steps.at("dropped duplicates") == 5 * 3);

@@ -152,16 +152,17 @@ struct AugmentOptions {
   double alpha_int = 0.06, beta_int = 0.5;      ///< integers, rounded
   /// Statistics from fewer graphs than this (or a zero spread) are unreliable: use the uniform rule.
   std::int64_t min_count = 5;
-  /// Give every variation a fresh graph seed (the random seeds of nodes have no meaningful
-  /// statistics, so they are not augmented themselves).
-  bool vary_seed = true;
 };
 
 /// A variation of a graph: every float and integer parameter (not enums, bools or `randomseed`)
 /// drawn around the graph's own value as the seed describes, clamped to its range; the same
-/// `seed` gives the same variation.
+/// `seed` gives the same variation. (Random seeds have no meaningful statistics: see offset_seeds.)
 MATGRAPH_API Graph augment(const Graph& g, const ParamStatistics& stats, const AugmentOptions& opts, std::uint64_t seed,
                            const Registry& reg = Registry::global());
+
+/// The graph with every node's `randomseed` moved by `offset` (wrapping inside its range): what a
+/// new graph seed gives, kept in the nodes so that graphs of one structure still batch together.
+MATGRAPH_API Graph offset_seeds(const Graph& g, std::int64_t offset, const Registry& reg = Registry::global());
 
 // ---------------------------------------------------------------------------------------------
 // Captions
@@ -203,6 +204,9 @@ struct DatasetOptions {
   double val_fraction = 0.1;         ///< share of topologies held out for validation
   double dedup_threshold = 0.01;     ///< mean squared map difference below which a sample is a duplicate
   int batch = 8;                     ///< variations evaluated together
+  /// Give each batch of variations (all but the graph's own) a fresh random-seed offset
+  /// (offset_seeds): new noise realisations while the batch still evaluates as one.
+  bool vary_seeds = true;
   bool lenient_sbs = true;
   std::string encoder = "texture";
   SplitOptions split;

@@ -88,20 +88,10 @@ Graph augment(const Graph& g, const ParamStatistics& stats, const AugmentOptions
               const Registry& reg) {
   Graph out = g;
   dataset_detail::Rng rng(dataset_detail::mix(seed, 0xA5A5F00Dull));
-  // One seed offset for the whole variation, as a new graph seed would give, applied to the nodes'
-  // own random seeds so that variations of one graph can still be evaluated as a batch.
-  const std::int64_t seed_offset = opts.vary_seed ? static_cast<std::int64_t>(rng.below(1000000)) : 0;
   for (Node& n : out.nodes()) {
     const NodeType* t = reg.find(n.type);
     if (!t) continue;
     for (const ParamDef& d : t->params) {
-      if (d.name == "randomseed" && d.type == ParamType::Int && seed_offset != 0) {
-        ParamValue v = n.param(*t, d.name);
-        const double span = d.max - d.min + 1.0;
-        for (double& x : v.values) x = d.min + std::fmod(x - d.min + static_cast<double>(seed_offset), span);
-        n.params[d.name] = v;
-        continue;
-      }
       if (!augmentable(d)) continue;
       ParamValue v = n.param(*t, d.name);
       if (v.values.empty()) continue;
@@ -127,6 +117,21 @@ Graph augment(const Graph& g, const ParamStatistics& stats, const AugmentOptions
       }
       if (changed) n.params[d.name] = v;
     }
+  }
+  return out;
+}
+
+Graph offset_seeds(const Graph& g, std::int64_t offset, const Registry& reg) {
+  Graph out = g;
+  if (offset == 0) return out;
+  for (Node& n : out.nodes()) {
+    const NodeType* t = reg.find(n.type);
+    const ParamDef* d = t ? t->find_param("randomseed") : nullptr;
+    if (!d || d->type != ParamType::Int) continue;
+    ParamValue v = n.param(*t, d->name);
+    const double span = d->max - d->min + 1.0;
+    for (double& x : v.values) x = d->min + std::fmod(std::fmod(x - d->min + static_cast<double>(offset), span) + span, span);
+    n.params[d->name] = v;
   }
   return out;
 }

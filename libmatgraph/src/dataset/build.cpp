@@ -201,7 +201,8 @@ json settings_of(const DatasetOptions& o, const Plan& p, const Encoder& enc) {
   s["limits"] = {{"max_nodes", o.limits.max_nodes}, {"max_edges", o.limits.max_edges}, {"max_slots", o.limits.max_slots}};
   s["augment"] = {{"alpha_float", o.augment.alpha_float}, {"beta_float", o.augment.beta_float},
                   {"alpha_int", o.augment.alpha_int},     {"beta_int", o.augment.beta_int},
-                  {"min_count", o.augment.min_count},     {"vary_seed", o.augment.vary_seed}};
+                  {"min_count", o.augment.min_count}};
+  s["vary_seeds"] = o.vary_seeds;
   // What the sources held: a change in any graph makes it a different build.
   std::uint64_t h = fnv1a("inputs");
   for (const auto& u : p.units)
@@ -275,11 +276,15 @@ class UnitBuilder {
       bool split_dup = false;
       for (int start = 0; start < o_.variations && !split_dup; start += o_.batch) {
         const int n = std::min(o_.batch, o_.variations - start);
+        // One random-seed offset per batch (the graph's own values keep theirs).
+        const std::int64_t offset =
+            o_.vary_seeds ? static_cast<std::int64_t>(mix(unit_seed, mix(k + 1, 0xB47C400ull + static_cast<std::uint64_t>(start))) % 1000000) : 0;
         std::vector<Graph> vars;
         for (int i = 0; i < n; ++i) {
           const int v = start + i;
           vars.push_back(v == 0 ? pr.graph
-                                : augment(pr.graph, p_.stats, o_.augment, mix(unit_seed, mix(k + 1, static_cast<std::uint64_t>(v))), Registry::global()));
+                                : offset_seeds(augment(pr.graph, p_.stats, o_.augment, mix(unit_seed, mix(k + 1, static_cast<std::uint64_t>(v)))),
+                                               offset));
         }
         Maps maps;
         at::Tensor img;
