@@ -28,6 +28,9 @@ void bind_optim(py::module_& m);
 /// Binds the encoders and the dataset pipeline (build_dataset, merge_datasets, _DatasetReader).
 void bind_dataset(py::module_& m);
 
+/// Binds the sequence area: Vocabulary, linearize, delinearize.
+void bind_sequence(py::module_& m);
+
 /// Binds the Substance importer: import_sbs and import_sbs_report.
 void bind_sbs(py::module_& m);
 

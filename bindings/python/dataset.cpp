@@ -145,6 +145,33 @@ void bind_dataset(py::module_& m) {
       },
       py::arg("shards"), py::arg("out"), "Merges the shard folders of one build into `out` (as `matgraph dataset merge`).");
 
+  m.def(
+      "clean_graph",
+      [](const matgraph::Graph& g) {
+        matgraph::Graph c = g;
+        matgraph::clean_graph(c);
+        return c;
+      },
+      py::arg("graph"),
+      "A copy with only the basecolor, normal, roughness and metallic outputs, nodes that reach none of\n"
+      "them removed and levels in the normal branch bypassed (the dataset's clean-up). ValidationError if\n"
+      "no PBR output is left.");
+  m.def(
+      "split_switches",
+      [](const matgraph::Graph& g, int min_combinations, int max_exhaustive, std::uint64_t seed) {
+        matgraph::SplitOptions o;
+        o.min_combinations = min_combinations;
+        o.max_exhaustive = max_exhaustive;
+        o.seed = seed;
+        py::list out;
+        for (auto& sg : matgraph::split_switches(g, o)) out.append(py::make_tuple(std::move(sg.graph), sg.label));
+        return out;
+      },
+      py::arg("graph"), py::arg("min_combinations") = 5, py::arg("max_exhaustive") = 8, py::arg("seed") = 0,
+      "One (graph, label) per switch-branch combination (docs/dataset.md), each cleaned.");
+  m.def("topology_id", &matgraph::topology_id, py::arg("graph"),
+        "A 16-hex-digit id of the graph's structure (types and connections, not ids or values).");
+
   py::class_<matgraph::Dataset>(m, "_DatasetReader", "The C++ reader behind matgraph.Dataset.")
       .def(py::init([](const std::filesystem::path& dir, const std::string& split) {
              return matgraph::Dataset(dir.string(), split);

@@ -84,4 +84,5 @@ PYBIND11_MODULE(_core, m) {
   matgraph_py::bind_sbs(m);
   matgraph_py::bind_optim(m);
   matgraph_py::bind_dataset(m);
+  matgraph_py::bind_sequence(m);
 }

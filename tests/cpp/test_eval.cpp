@@ -194,9 +194,24 @@ TEST_CASE("parameters of a graph with an empty array (a gradient without keys) e
 }
 
 TEST_CASE("every node evaluates a batch of parameter sets as it evaluates each alone", "[eval][batch]") {
+  // Twice per node: with the harness values, and with every integer at 3 (odd counts take other
+  // code paths in pattern generators).
+  for (int variant = 0; variant < 2; ++variant)
   for (const NodeType* t : Registry::global().types()) {
-    INFO("node type " << t->name);
+    INFO("node type " << t->name << (variant ? " with integers at 3" : ""));
     Graph g = mgtest::harness(t->name);
+    if (variant == 1) {
+      bool any = false;
+      for (Node& n : g.nodes()) {
+        if (n.type != t->name) continue;
+        for (const ParamDef& d : t->params)
+          if (d.type == ParamType::Int && d.name != "randomseed" && d.min <= 3 && d.max >= 3) {
+            n.params[d.name] = ParamValue{ParamType::Int, std::vector<double>(static_cast<std::size_t>(d.width), 3.0)};
+            any = true;
+          }
+      }
+      if (!any) continue;
+    }
     ParameterSet base = parameters_of(g, true);
     // Row 0 keeps the harness values; row 1 moves every continuous parameter a tenth of its range
     // towards the middle, so kernels must broadcast (B, n) parameters against (1, ...) grids.

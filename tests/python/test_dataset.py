@@ -118,3 +118,23 @@ def test_bad_build_settings(sources, tmp_path):
         matgraph.build_dataset([sources], tmp_path / "x", res=100)
     with pytest.raises(matgraph.IoError):
         matgraph.build_dataset([tmp_path / "missing"], tmp_path / "y")
+
+
+def test_clean_split_and_sequences_round_trip():
+    graphs = [matgraph.clean_graph(matgraph.Graph.load(p)) for p in EXAMPLE_GRAPHS]
+    for g in graphs:
+        assert all(n["type"] != "output_height" for n in g.nodes())
+        (only, label), = matgraph.split_switches(g)  # the examples have no switches
+        assert label == "" and matgraph.topology_id(only) == matgraph.topology_id(g)
+    vocab = matgraph.Vocabulary.fit(graphs)
+    assert matgraph.Vocabulary.from_json(vocab.to_json()) == vocab
+    for g in graphs:
+        seq = matgraph.linearize(g, vocab)
+        assert seq["nodes"]["types"][0] == vocab.node_vocab - 2
+        assert seq["edges"][0] == 0 and seq["edges"][-1] == 1
+        assert len(seq["params"]["tokens"]) == len(seq["params"]["node_index"])
+        back = matgraph.delinearize(seq, vocab)
+        back.validate()
+        assert matgraph.topology_id(back) == matgraph.topology_id(g)
+    with pytest.raises(matgraph.ValidationError):
+        matgraph.delinearize({"nodes": {"types": [0]}, "edges": [0, 1], "params": {"tokens": []}}, vocab)

@@ -81,11 +81,13 @@ NodeType make_brick_generator() {
     at::Tensor X = u * static_cast<double>(nx) + comp("Offset", 0) * odd + comp("Offset", 1) * row_rand;
     Cells col = alternate(X, comp("Middle_Size", 0), nx);
     at::Tensor col_id = at::remainder(col.index, static_cast<double>(nx)).to(at::kLong);
-    at::Tensor brick = (row_id * nx + col_id).reshape({-1});
+    // (B or 1) x R^2: rows and columns may depend on the batch through different parameters.
+    at::Tensor brick2d = row_id * nx + col_id;
+    at::Tensor brick = brick2d.reshape({-1});
     const std::int64_t n = nx * ny;
     auto per_brick = [&](std::int64_t s) {
       at::Tensor tab = ops::uniform_tensor(seed + s, {n}, o);
-      return tab.index_select(0, brick).view(row_id.sizes());
+      return tab.index_select(0, brick).view(brick2d.sizes());
     };
 
     // Distances to the brick's edges in UV, less half the gap on each side.
