@@ -123,7 +123,7 @@ def test_bad_build_settings(sources, tmp_path):
 def test_clean_split_and_sequences_round_trip():
     graphs = [matgraph.clean_graph(matgraph.Graph.load(p)) for p in EXAMPLE_GRAPHS]
     for g in graphs:
-        assert all(n["type"] != "output_height" for n in g.nodes())
+        assert all(n["type"] != "output_height" for n in g.nodes)
         (only, label), = matgraph.split_switches(g)  # the examples have no switches
         assert label == "" and matgraph.topology_id(only) == matgraph.topology_id(g)
     vocab = matgraph.Vocabulary.fit(graphs)

@@ -233,7 +233,7 @@ class FeatureBank {
     if (n_ == 0) return std::numeric_limits<double>::infinity();
     at::Tensor k = buf_.narrow(0, 0, n_);
     at::Tensor d = (sq_.narrow(0, 0, n_) + f.pow(2).sum() - 2.0 * at::mv(k, f[0])) / static_cast<double>(f.size(1));
-    return d.min().item<double>();
+    return std::max(0.0, d.min().item<double>());  // (rounding can take an exact repeat below 0)
   }
 
  private:
@@ -312,14 +312,14 @@ class UnitBuilder {
             continue;
           }
           if (v == 0) {  // the split graph itself: a duplicate of another split graph drops the whole split
-            if (split_first.min_mse(f) < o_.dedup_threshold) {
+            if (o_.dedup_threshold > 0.0 && split_first.min_mse(f) < o_.dedup_threshold) {
               ++c["split duplicates"];
               split_dup = true;
               break;
             }
             split_first.add(f);
           }
-          if (kept_features.min_mse(f) < o_.dedup_threshold) {
+          if (o_.dedup_threshold > 0.0 && kept_features.min_mse(f) < o_.dedup_threshold) {
             ++c["dropped duplicates"];
             continue;
           }
