@@ -2,7 +2,8 @@
 base graph, for the condition vectors, for each block of the texture descriptor alone, and for
 simple baselines; and how robust the descriptor is to a shift and a dimmer light.
 
-usage: dataset_retrieval.py DATASET_DIR [--queries N] [--seed S]
+usage: dataset_retrieval.py DATASET_DIR [--max N] [--queries N] [--seed S]
+(--max: compare on a random subset of at most N samples, default 8000, so the table takes minutes)
 Prints a Markdown table (the figures of docs/dataset.md).
 """
 import argparse
@@ -19,25 +20,29 @@ BLOCKS = [("colour", 0, 12), ("histograms", 12, 29), ("oriented energies", 29, 5
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("dataset")
-    ap.add_argument("--queries", type=int, default=3000, help="samples used for the robustness rows")
+    ap.add_argument("--max", type=int, default=8000, help="samples compared (a random subset)")
+    ap.add_argument("--queries", type=int, default=2000, help="samples used for the robustness rows")
     ap.add_argument("--seed", type=int, default=0)
     a = ap.parse_args()
     ds = matgraph.Dataset(a.dataset, split="all")
-    cond = ds.conditions()
-    ids = ds.base_ids()
+    g0 = torch.Generator().manual_seed(a.seed + 1)
+    subset = torch.randperm(len(ds), generator=g0)[: min(a.max, len(ds))].sort().values
+    cond = ds.conditions()[subset]
+    all_ids = ds.base_ids()
+    ids = [all_ids[i] for i in subset.tolist()]
     index = {b: i for i, b in enumerate(sorted(set(ids)))}
     labels = [index[b] for b in ids]
     n = len(labels)
     sizes = collections.Counter(labels)
     chance1 = sum(c * (c - 1) for c in sizes.values()) / (n * (n - 1))
-    print(f"{n} samples from {len(sizes)} base graphs\n")
+    print(f"{n} samples (of {len(ds)}) from {len(sizes)} base graphs\n")
     print("| descriptor | numbers | recall@1 | recall@5 |\n| --- | --- | --- | --- |")
     r = matgraph.retrieval_recall(cond, labels)
     print(f"| texture descriptor (the condition vectors) | {cond.shape[1]} | {r[0]:.3f} | {r[1]:.3f} |")
     for name, s, e in BLOCKS:
         r = matgraph.retrieval_recall(cond[:, s:e].contiguous(), labels)
         print(f"| its {name} block alone | {e - s} | {r[0]:.3f} | {r[1]:.3f} |")
-    images = torch.stack([ds[i]["image"] for i in range(n)])
+    images = torch.stack([ds[i]["image"] for i in subset.tolist()])
     thumb = torch.nn.functional.adaptive_avg_pool2d(images, 8).flatten(1)
     r = matgraph.retrieval_recall(thumb, labels)
     print(f"| baseline: 8 x 8 thumbnail of the render | 192 | {r[0]:.3f} | {r[1]:.3f} |")
