@@ -41,7 +41,11 @@ void write_text_atomic(const std::string& path, const std::string& text) {
   }
   std::error_code ec;
   fs::rename(tmp, path, ec);
-  if (ec) throw IoError(fmt::format("cannot rename '{}' to '{}': {}", tmp, path, ec.message()));
+  if (ec) {
+    const std::string why = ec.message();
+    fs::remove(tmp, ec);
+    throw IoError(fmt::format("cannot rename '{}' to '{}': {}", tmp, path, why));
+  }
 }
 
 std::string read_text(const std::string& path) {
