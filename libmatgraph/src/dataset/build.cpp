@@ -495,6 +495,16 @@ json make_manifest(const json& build, const std::vector<json>& parts, bool compl
 
 json read_json(const std::string& path) { return read_json_file(path); }
 
+void read_counts(const json& m, DatasetCounts& res) {
+  for (const auto& [k, v] : m["counts"].items()) {
+    res.step_order.push_back(k);
+    res.steps[k] = v.get<std::int64_t>();
+  }
+  res.samples = m["samples"].get<std::int64_t>();
+  res.train = m["train"].get<std::int64_t>();
+  res.val = m["val"].get<std::int64_t>();
+}
+
 }  // namespace dataset_detail
 
 DatasetCounts build_dataset(const DatasetOptions& opts) {
@@ -634,13 +644,7 @@ DatasetCounts build_dataset(const DatasetOptions& opts) {
   std::vector<json> parts;
   for (auto& [i, pj] : done) parts.push_back(pj);
   json m = make_manifest(build, parts, res.complete && opts.shard_count == 1);
-  for (const auto& [k, v] : m["counts"].items()) {
-    res.step_order.push_back(k);
-    res.steps[k] = v.get<std::int64_t>();
-  }
-  res.samples = m["samples"].get<std::int64_t>();
-  res.train = m["train"].get<std::int64_t>();
-  res.val = m["val"].get<std::int64_t>();
+  read_counts(m, res);
   if (res.complete) write_text_atomic((out / kManifest).string(), m.dump(1));
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;

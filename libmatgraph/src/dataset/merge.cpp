@@ -85,13 +85,7 @@ DatasetCounts merge_datasets(const std::vector<std::string>& shards, const std::
   write_text_atomic((dst / kManifest).string(), m.dump(1));
 
   DatasetCounts res;
-  for (const auto& [k, v] : m["counts"].items()) {
-    res.step_order.push_back(k);
-    res.steps[k] = v.get<std::int64_t>();
-  }
-  res.samples = m["samples"].get<std::int64_t>();
-  res.train = m["train"].get<std::int64_t>();
-  res.val = m["val"].get<std::int64_t>();
+  read_counts(m, res);
   res.units_done = res.units_total = static_cast<std::int64_t>(list.size());
   res.complete = true;
   return res;
