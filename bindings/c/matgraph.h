@@ -316,6 +316,54 @@ MG_API mg_status mg_optimize(const mg_graph* graph, const float* target_hwc, int
                              int32_t channels, const mg_optimize_params* params, mg_graph** out, float* losses,
                              size_t losses_cap, size_t* losses_len, mg_optimize_result* result);
 
+/* ---------------------------------------------------------------------------------------------
+ * Generation: new material graphs from a trained model, for an image prompt or unconditionally.
+ * ------------------------------------------------------------------------------------------- */
+
+/** A loaded model (the three generative transformers and their vocabulary). */
+typedef struct mg_model mg_model;
+
+/**
+ * Loads a model folder (config.json + weights.safetensors), or the default model built into the
+ * library when `dir` is NULL. Stores a handle in *out (release with mg_model_free()). Returns
+ * MG_ERR_MODEL for a missing, corrupt or newer model; *out is then NULL.
+ */
+MG_API mg_status mg_model_load(const char* dir, mg_model** out);
+/** Releases a model; NULL is ignored. */
+MG_API void mg_model_free(mg_model* model);
+
+#define MG_GENERATE_PARAMS_VERSION 1
+
+/** Generation settings; obtain them from mg_generate_default_params(), then change fields. */
+typedef struct mg_generate_params {
+  uint32_t struct_version; /**< MG_GENERATE_PARAMS_VERSION */
+  int32_t count;           /**< valid graphs wanted (default 30) */
+  int32_t max_attempts;    /**< graphs sampled at most; 0 means 3 x count (default 0) */
+  int64_t seed;            /**< same seed, same graphs (default 0) */
+  double top_p;            /**< nucleus sampling threshold in (0, 1] (default 0.9) */
+  int32_t batch;           /**< graphs decoded together (default 32) */
+  int32_t resolution;      /**< evaluation size used to check and rank the graphs (default 128) */
+  int32_t threads;         /**< > 0: calls mg_set_num_threads(threads) first; 0 keeps the setting */
+} mg_generate_params;
+
+/** Default generation settings (see the fields). */
+MG_API mg_generate_params mg_generate_default_params(void);
+
+/**
+ * Generates material graphs with `model` (NULL: the default model) for a prompt image given as
+ * height x width x channels interleaved floats in [0,1] (channels 3 or 4; only read), or
+ * unconditionally when `prompt_hwc` is NULL. Only valid graphs are returned (they validate and
+ * evaluate to finite maps that are not all constant), closest to the prompt first. Stores up to
+ * `graphs_cap` new graph handles in `graphs` (release each with mg_graph_free()) and their number
+ * in *count_out; `distances` (may be NULL) receives each graph's descriptor distance to the
+ * prompt (-1 without a prompt). Fewer than params->count graphs is not an error: compare *count_out.
+ * Returns MG_ERR_INVALID_ARGUMENT for NULL or bad arguments, MG_ERR_MODEL for a model that is not
+ * fully trained.
+ */
+MG_API mg_status mg_generate(const mg_model* model, const float* prompt_hwc, int32_t width, int32_t height, int32_t channels,
+                             const mg_generate_params* params, mg_graph** graphs, size_t graphs_cap, size_t* count_out,
+                             double* distances);
+
 #ifdef __cplusplus
 } /* extern "C" */
 #endif

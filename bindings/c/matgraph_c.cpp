@@ -25,6 +25,11 @@ struct mg_graph {
   matgraph::Graph graph;
 };
 
+struct mg_model {
+  std::unique_ptr<matgraph::Model> own;  // empty for the default model
+  const matgraph::Model* model = nullptr;
+};
+
 struct mg_maps {
   matgraph::Maps maps;
   std::int64_t resolution = 0;
@@ -562,6 +567,90 @@ MG_API mg_status mg_optimize(const mg_graph* graph, const float* target_hwc, int
         auto g = std::make_unique<mg_graph>();
         g->graph = std::move(r.graph);
         *out = g.release();
+        return MG_OK;
+      },
+      MG_ERR_EVAL);
+}
+
+// --- generation ---------------------------------------------------------------------------------
+
+MG_API mg_status mg_model_load(const char* dir, mg_model** out) {
+  constexpr const char* fn = "mg_model_load";
+  if (out) *out = nullptr;
+  return guard(fn, [&] {
+    require(out, fn, "out");
+    auto m = std::make_unique<mg_model>();
+    if (dir) {
+      m->own = std::make_unique<matgraph::Model>(matgraph::Model::load(dir));
+      m->model = m->own.get();
+    } else {
+      m->model = &matgraph::Model::default_model();
+    }
+    *out = m.release();
+    return MG_OK;
+  });
+}
+
+MG_API void mg_model_free(mg_model* model) { delete model; }
+
+MG_API mg_generate_params mg_generate_default_params(void) {
+  mg_generate_params p{};
+  p.struct_version = MG_GENERATE_PARAMS_VERSION;
+  p.count = 30;
+  p.max_attempts = 0;
+  p.seed = 0;
+  p.top_p = 0.9;
+  p.batch = 32;
+  p.resolution = 128;
+  p.threads = 0;
+  return p;
+}
+
+MG_API mg_status mg_generate(const mg_model* model, const float* prompt_hwc, int32_t width, int32_t height, int32_t channels,
+                             const mg_generate_params* params, mg_graph** graphs, size_t graphs_cap, size_t* count_out,
+                             double* distances) {
+  constexpr const char* fn = "mg_generate";
+  if (count_out) *count_out = 0;
+  return guard(
+      fn,
+      [&] {
+        require(params, fn, "params");
+        require(count_out, fn, "count_out");
+        if (!graphs && graphs_cap != 0) fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: 'graphs' is NULL but graphs_cap is {}", fn, graphs_cap));
+        if (params->struct_version != MG_GENERATE_PARAMS_VERSION)
+          fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: unknown mg_generate_params struct_version {} (this library knows {})", fn,
+                                                    params->struct_version, MG_GENERATE_PARAMS_VERSION));
+        if (params->count < 1 || params->batch < 1 || params->max_attempts < 0 || params->threads < 0)
+          fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: count and batch must be positive, max_attempts and threads not negative", fn));
+        if (!(params->top_p > 0.0 && params->top_p <= 1.0)) fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: top_p must be in (0, 1]", fn));
+        if (params->resolution < 16 || params->resolution > 4096 || (params->resolution & (params->resolution - 1)))
+          fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: resolution must be a power of two from 16 to 4096", fn));
+        at::Tensor prompt;
+        if (prompt_hwc) {
+          if (width < 16 || height < 16 || width > 65536 || height > 65536)
+            fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: prompt size {} x {} outside 16..65536", fn, width, height));
+          if (channels != 3 && channels != 4) fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: channels must be 3 or 4, got {}", fn, channels));
+          prompt = at::from_blob(const_cast<float*>(prompt_hwc), {height, width, channels}, at::kFloat).permute({2, 0, 1}).clone();
+        }
+        if (params->threads > 0) matgraph::set_num_threads(params->threads);
+        const matgraph::Model& m = model ? *model->model : matgraph::Model::default_model();
+        matgraph::GenerateOptions o;
+        o.count = params->count;
+        o.max_attempts = params->max_attempts;
+        o.seed = static_cast<std::uint64_t>(params->seed);
+        o.top_p = params->top_p;
+        o.batch = params->batch;
+        o.resolution = params->resolution;
+        o.rank_resolution = std::min(params->resolution, 128);
+        matgraph::GenerateResult r = matgraph::generate(m, prompt, o);
+        const std::size_t n = std::min(graphs_cap, r.materials.size());
+        std::vector<std::unique_ptr<mg_graph>> made;
+        for (std::size_t i = 0; i < n; ++i) made.push_back(std::make_unique<mg_graph>(mg_graph{std::move(r.materials[i].graph)}));
+        for (std::size_t i = 0; i < n; ++i) {
+          graphs[i] = made[i].release();
+          if (distances) distances[i] = r.materials[i].distance;
+        }
+        *count_out = n;
         return MG_OK;
       },
       MG_ERR_EVAL);

@@ -24,7 +24,7 @@ find_library(MATGRAPH_TORCH_PYTHON_LIBRARY torch_python
 set(MATGRAPH_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/matgraph)
 
 # NO_EXTRAS: no LTO (link time on small machines) and no stripping (readable backtraces).
-pybind11_add_module(_core MODULE NO_EXTRAS module.cpp graph.cpp tensors.cpp sbs.cpp optim.cpp dataset.cpp sequence.cpp)
+pybind11_add_module(_core MODULE NO_EXTRAS module.cpp graph.cpp tensors.cpp sbs.cpp optim.cpp dataset.cpp sequence.cpp models.cpp)
 target_link_libraries(_core PRIVATE matgraph ${MATGRAPH_TORCH_PYTHON_LIBRARY})
 target_compile_options(_core PRIVATE -Wall -Wextra)
 

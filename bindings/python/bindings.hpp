@@ -31,6 +31,9 @@ void bind_dataset(py::module_& m);
 /// Binds the sequence area: Vocabulary, linearize, delinearize.
 void bind_sequence(py::module_& m);
 
+/// Binds the models and sampling areas: Model, train, sample, generate, generate_materials.
+void bind_models(py::module_& m);
+
 /// Binds the Substance importer: import_sbs and import_sbs_report.
 void bind_sbs(py::module_& m);
 

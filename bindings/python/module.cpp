@@ -85,4 +85,5 @@ PYBIND11_MODULE(_core, m) {
   matgraph_py::bind_optim(m);
   matgraph_py::bind_dataset(m);
   matgraph_py::bind_sequence(m);
+  matgraph_py::bind_models(m);
 }

@@ -11,13 +11,12 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "tensor_helpers.hpp"
 #include "matgraph/io.hpp"
 #include "matgraph/losses.hpp"
 #include "matgraph/optim.hpp"
 
 namespace matgraph_py {
-
-namespace {
 
 // A path (str / os.PathLike) is read as an image; anything else must be a tensor.
 at::Tensor image_arg(py::handle obj, const char* what) {
@@ -26,8 +25,6 @@ at::Tensor image_arg(py::handle obj, const char* what) {
   if (THPVariable_Check(obj.ptr())) return THPVariable_Unpack(obj.ptr());
   throw py::type_error(std::string(what) + ": expected a path or a torch.Tensor (C x H x W or 1 x C x H x W)");
 }
-
-}  // namespace
 
 void bind_optim(py::module_& m) {
   py::class_<matgraph::OptimizeResult>(m, "OptimizeResult", "What matgraph.optimize produced.")

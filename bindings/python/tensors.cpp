@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "tensor_helpers.hpp"
 #include "matgraph/eval.hpp"
 #include "matgraph/io.hpp"
 #include "matgraph/render.hpp"
@@ -74,14 +75,6 @@ Maps to_maps(const py::dict& d) {
   return m;
 }
 
-py::dict from_maps(const Maps& m) {
-  py::dict d;
-  for (const auto& u : Maps::usages())
-    if (at::Tensor t = m.get(u); t.defined()) d[py::str(u)] = t;
-  for (const auto& [u, t] : m.extra)  // outputs outside the PBR workflow (ambientocclusion, ...)
-    if (t.defined()) d[py::str(u)] = t;
-  return d;
-}
 
 matgraph::EvalOptions eval_options(int res, std::optional<std::int64_t> seed, bool dbl) {
   matgraph::EvalOptions o;
@@ -101,6 +94,15 @@ matgraph::PixelFormat pixel_format(const std::string& s) {
 }
 
 }  // namespace
+
+py::dict from_maps(const Maps& m) {
+  py::dict d;
+  for (const auto& u : Maps::usages())
+    if (at::Tensor t = m.get(u); t.defined()) d[py::str(u)] = t;
+  for (const auto& [u, t] : m.extra)  // outputs outside the PBR workflow (ambientocclusion, ...)
+    if (t.defined()) d[py::str(u)] = t;
+  return d;
+}
 
 void bind_tensors(py::module_& m, GraphClass& graph) {
   graph

@@ -24,6 +24,11 @@ void add_optimize_command(CLI::App& app);
 /// Registers `dataset build | merge | stats`.
 void add_dataset_command(CLI::App& app);
 
+/// Registers `train --data DIR -o MODEL_DIR [--model M] [--epochs E] [--batch B] [--lr LR] [--resume] ...`.
+void add_train_command(CLI::App& app);
+/// Registers `generate [--image IMG] [-n N] [--model DIR] [--seed S] -o DIR`.
+void add_generate_command(CLI::App& app);
+
 /// Loads a graph from .json, or imports it from .sbs (strict unless lenient; the import report's
 /// substitutions are printed to stderr). Throws like Graph::load / load_sbs.
 Graph load_any_graph(const std::string& path, bool lenient);

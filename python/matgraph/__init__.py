@@ -21,6 +21,7 @@ from ._core import (
     Error,
     Graph,
     IoError,
+    Model,
     ModelError,
     OptimizeResult,
     ParseError,
@@ -29,6 +30,11 @@ from ._core import (
     Vocabulary,
     __version__,
     build_dataset,
+    check_generated,
+    generate,
+    generate_materials,
+    sample,
+    train,
     clean_graph,
     encode,
     encoder_names,
@@ -65,6 +71,7 @@ from .dataset import Dataset
 # Public names live in `matgraph`, not in the private compiled module (docs, repr, pickling).
 Graph.__module__ = __name__
 OptimizeResult.__module__ = __name__
+Model.__module__ = __name__
 
 __all__ = [
     "__version__",
@@ -97,6 +104,13 @@ __all__ = [
     "Vocabulary",
     "linearize",
     "delinearize",
+    # generative models
+    "Model",
+    "train",
+    "sample",
+    "generate",
+    "generate_materials",
+    "check_generated",
     # datasets and condition vectors
     "Dataset",
     "build_dataset",

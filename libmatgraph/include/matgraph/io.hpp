@@ -58,11 +58,18 @@ struct SafeTensors {
 /// for anything malformed (truncated, a header that is not JSON, offsets outside the data, a size
 /// that disagrees with the shape, an unknown dtype, overlapping tensors).
 MATGRAPH_API SafeTensors read_safetensors(const std::string& path);
+/// The same from bytes in memory (an embedded file); `name_for_errors` names it in messages.
+MATGRAPH_API SafeTensors parse_safetensors(const void* bytes, std::size_t size, const std::string& name_for_errors);
 
 /// Writes tensors (any of the dtypes above, made contiguous) and metadata as a safetensors file,
 /// atomically (a temporary file renamed into place). IoError on failure.
 MATGRAPH_API void write_safetensors(const std::string& path, const std::map<std::string, at::Tensor>& tensors,
                                     const std::map<std::string, std::string>& metadata = {});
+
+/// Writes a text file atomically (a temporary beside it, then rename); IoError on failure.
+MATGRAPH_API void write_text_atomic(const std::string& path, const std::string& text);
+/// Reads a whole file; IoError if it cannot be read.
+MATGRAPH_API std::string read_text(const std::string& path);
 
 /// One curve of a line plot.
 struct PlotSeries {

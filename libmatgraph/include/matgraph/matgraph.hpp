@@ -13,3 +13,6 @@
 #include "matgraph/optim.hpp"
 #include "matgraph/encode.hpp"
 #include "matgraph/dataset.hpp"
+#include "matgraph/sequence.hpp"
+#include "matgraph/models.hpp"
+#include "matgraph/sampling.hpp"

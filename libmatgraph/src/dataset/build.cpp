@@ -30,29 +30,6 @@ using json = nlohmann::ordered_json;
 
 namespace dataset_detail {
 
-void write_text_atomic(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw IoError(fmt::format("cannot write '{}'", tmp));
-    f << text;
-    f.flush();
-    if (!f) throw IoError(fmt::format("cannot write '{}' (disk full?)", tmp));
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    const std::string why = ec.message();
-    fs::remove(tmp, ec);
-    throw IoError(fmt::format("cannot rename '{}' to '{}': {}", tmp, path, why));
-  }
-}
-
-std::string read_text(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw IoError(fmt::format("cannot read '{}'", path));
-  return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-}
 
 std::string part_stem(std::int64_t unit, const std::string& base_id) {
   std::string safe;

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "matgraph/dataset.hpp"
+#include "matgraph/io.hpp"
 
 namespace matgraph::dataset_detail {
 
@@ -48,10 +49,8 @@ bool is_pbr_usage(const std::string& usage);
 
 namespace matgraph::dataset_detail {
 
-/// Writes a text file atomically (a temporary beside it, then rename); IoError on failure.
-void write_text_atomic(const std::string& path, const std::string& text);
-/// Reads a whole text file; IoError if it cannot be read.
-std::string read_text(const std::string& path);
+using matgraph::read_text;
+using matgraph::write_text_atomic;
 
 /// Names inside a dataset folder.
 inline const char* kManifest = "manifest.json";

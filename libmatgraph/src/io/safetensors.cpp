@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <utility>
 
@@ -50,20 +51,23 @@ const DtypeInfo* by_type(at::ScalarType t) {
 SafeTensors read_safetensors(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(fmt::format("cannot open '{}'", path));
-  in.seekg(0, std::ios::end);
-  const auto file_size = static_cast<std::uint64_t>(in.tellg());
-  in.seekg(0);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw IoError(fmt::format("cannot read '{}'", path));
+  return parse_safetensors(bytes.data(), bytes.size(), path);
+}
+
+SafeTensors parse_safetensors(const void* bytes, std::size_t size, const std::string& name_for_errors) {
+  const std::string& path = name_for_errors;
+  const char* base = static_cast<const char*>(bytes);
+  const auto file_size = static_cast<std::uint64_t>(size);
   auto bad = [&](const std::string& why) { return ParseError(fmt::format("{}: not a valid safetensors file: {}", path, why)); };
   if (file_size < 8) throw bad("shorter than the 8-byte header length");
-  unsigned char len_bytes[8];
-  in.read(reinterpret_cast<char*>(len_bytes), 8);
+  const auto* len_bytes = reinterpret_cast<const unsigned char*>(base);
   std::uint64_t header_len = 0;
   for (int i = 7; i >= 0; --i) header_len = (header_len << 8) | len_bytes[i];
   if (header_len > kMaxHeader) throw bad(fmt::format("header length {} exceeds 100 MB", header_len));
   if (header_len > file_size - 8) throw bad(fmt::format("header length {} exceeds the file size {}", header_len, file_size));
-  std::string header(header_len, '\0');
-  in.read(header.data(), static_cast<std::streamsize>(header_len));
-  if (!in) throw IoError(fmt::format("cannot read '{}'", path));
+  const std::string header(base + 8, static_cast<std::size_t>(header_len));
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(header);
@@ -72,9 +76,7 @@ SafeTensors read_safetensors(const std::string& path) {
   }
   if (!j.is_object()) throw bad("header is not a JSON object");
   const std::uint64_t data_size = file_size - 8 - header_len;
-  std::vector<char> data(data_size);
-  if (data_size) in.read(data.data(), static_cast<std::streamsize>(data_size));
-  if (!in) throw IoError(fmt::format("cannot read '{}'", path));
+  const char* data = base + 8 + header_len;
 
   SafeTensors out;
   std::vector<std::pair<std::uint64_t, std::uint64_t>> ranges;
@@ -115,7 +117,7 @@ SafeTensors read_safetensors(const std::string& path) {
       throw bad(fmt::format("tensor '{}': {} bytes for {} elements of {}", name, end - begin, numel, dt->name));
     if (end > begin) ranges.emplace_back(begin, end);
     at::Tensor t = at::empty(shape, at::TensorOptions().dtype(dt->type));
-    if (numel) std::memcpy(t.data_ptr(), data.data() + begin, end - begin);  // little-endian hosts
+    if (numel) std::memcpy(t.data_ptr(), data + begin, end - begin);  // little-endian hosts
     out.tensors[name] = t;
   }
   std::sort(ranges.begin(), ranges.end());

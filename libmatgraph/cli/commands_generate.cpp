@@ -1,0 +1,110 @@
+// `matgraph generate`: material graphs for an image prompt (or none) with a trained model.
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.hpp"
+#include "cli/progress.hpp"
+#include "matgraph/io.hpp"
+#include "matgraph/sampling.hpp"
+
+namespace matgraph::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::ordered_json;
+
+struct GenerateArgs {
+  std::string image, model, out;
+  int n = 30, res = 256, attempts = 0, batch = 32;
+  std::uint64_t seed = 0;
+  double top_p = 0.9;
+  bool quiet = false;
+};
+
+}  // namespace
+
+void add_generate_command(CLI::App& app) {
+  auto a = std::make_shared<GenerateArgs>();
+  auto* cmd = app.add_subcommand("generate", "Generate material graphs for an image prompt, or unconditionally without --image");
+  cmd->add_option("--image", a->image, "Prompt image (any format OpenImageIO reads); omit for unconditional generation");
+  cmd->add_option("-n,--count", a->n, "Materials to write (valid ones)")->check(CLI::Range(1, 10000))->capture_default_str();
+  cmd->add_option("--model", a->model, "Model folder (default: the model built into the library)");
+  cmd->add_option("--seed", a->seed, "Random seed (same seed, same graphs)")->capture_default_str();
+  cmd->add_option("--res", a->res, "Resolution of the maps and renders")->check(CLI::IsMember({16, 32, 64, 128, 256, 512, 1024, 2048}))->capture_default_str();
+  cmd->add_option("--top-p", a->top_p, "Nucleus sampling threshold")->check(CLI::Range(0.01, 1.0))->capture_default_str();
+  cmd->add_option("--attempts", a->attempts, "Graphs sampled at most to find N valid ones (default 3 N)")->check(CLI::Range(0, 100000));
+  cmd->add_option("--batch", a->batch, "Graphs sampled together")->check(CLI::Range(1, 1024))->capture_default_str();
+  cmd->add_option("-o,--out", a->out, "Output folder")->required();
+  cmd->add_flag("-q,--quiet", a->quiet, "No progress line");
+  cmd->callback([a] {
+    std::unique_ptr<Model> own;
+    if (!a->model.empty()) own = std::make_unique<Model>(Model::load(a->model));
+    const Model& model = own ? *own : Model::default_model();
+    at::Tensor prompt;
+    if (!a->image.empty()) prompt = read_image(a->image);
+    install_interrupt_handler();
+    auto line = std::make_shared<ProgressLine>(a->quiet);
+    GenerateOptions o;
+    o.count = a->n;
+    o.seed = a->seed;
+    o.resolution = a->res;
+    o.rank_resolution = std::min(a->res, 128);
+    o.top_p = a->top_p;
+    o.max_attempts = a->attempts;
+    o.batch = a->batch;
+    const int total = o.max_attempts > 0 ? o.max_attempts : 3 * o.count;
+    o.progress = [line, a, total](int valid, int sampled) {
+      line->show(fmt::format("generate {} {}/{} valid, {} sampled (at most {})", bar(static_cast<double>(valid) / a->n), valid, a->n, sampled,
+                             total),
+                 true);
+      return !g_interrupted.load();
+    };
+    GenerateResult r = generate(model, prompt, o);
+    line->finish();
+    fs::create_directories(a->out);
+    json summary;
+    summary["prompt"] = a->image.empty() ? json(nullptr) : json(a->image);
+    summary["model"] = a->model.empty() ? "default" : a->model;
+    summary["seed"] = a->seed;
+    summary["sampled"] = r.sampled;
+    summary["invalid"] = r.invalid;
+    summary["sample_seconds"] = r.sample_seconds;
+    summary["evaluate_seconds"] = r.evaluate_seconds;
+    std::vector<at::Tensor> tiles;
+    std::vector<std::string> labels;
+    if (prompt.defined()) {
+      tiles.push_back(resize_image(prompt.narrow(0, 0, 3), a->res));
+      labels.push_back("prompt");
+    }
+    for (std::size_t i = 0; i < r.materials.size(); ++i) {
+      const GeneratedMaterial& g = r.materials[i];
+      const std::string dir = (fs::path(a->out) / fmt::format("{:02d}", i + 1)).string();
+      save_material(dir, g.maps, g.render);
+      g.graph.save((fs::path(dir) / "graph.json").string());
+      json e = {{"rank", i + 1}, {"folder", fmt::format("{:02d}", i + 1)}, {"sample", g.sample}, {"nodes", g.graph.nodes().size()}};
+      if (g.distance >= 0) e["distance"] = g.distance;
+      summary["materials"].push_back(e);
+      tiles.push_back(g.render);
+      labels.push_back(g.distance >= 0 ? fmt::format("#{} d={:.3g}", i + 1, g.distance) : fmt::format("#{}", i + 1));
+    }
+    summary["invalid_reasons"] = r.invalid_reasons;
+    write_text_atomic((fs::path(a->out) / "results.json").string(), summary.dump(1) + "\n");
+    if (!tiles.empty())
+      write_image((fs::path(a->out) / "contact_sheet.png").string(),
+                  contact_sheet(tiles, std::min<int>(6, static_cast<int>(tiles.size())), 4, labels));
+    std::cout << fmt::format("{} materials in {} ({} sampled, {} invalid: {:.0f}% valid); sampling {:.2f} s ({:.3f} s per graph), "
+                             "evaluation and ranking {:.2f} s\ncontact sheet: {}\n",
+                             r.materials.size(), a->out, r.sampled, r.invalid, r.sampled ? 100.0 * (r.sampled - r.invalid) / r.sampled : 0.0,
+                             r.sample_seconds, r.sampled ? r.sample_seconds / r.sampled : 0.0, r.evaluate_seconds,
+                             (fs::path(a->out) / "contact_sheet.png").string());
+    if (static_cast<int>(r.materials.size()) < a->n)
+      throw Error(fmt::format("only {} of {} valid materials within {} samples (raise --attempts)", r.materials.size(), a->n, r.sampled));
+  });
+}
+
+}  // namespace matgraph::cli

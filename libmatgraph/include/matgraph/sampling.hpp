@@ -1,0 +1,95 @@
+#pragma once
+// matgraph sampling: new graphs from the three models (nodes, then edges, then parameters) with
+// nucleus sampling and the validity rules applied while sampling, and generation from an image
+// prompt (or none): sample, check, evaluate, render and rank by descriptor distance.
+#include <ATen/ATen.h>
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "matgraph/core.hpp"
+#include "matgraph/eval.hpp"
+#include "matgraph/graph.hpp"
+#include "matgraph/models.hpp"
+#include "matgraph/sequence.hpp"
+
+namespace matgraph {
+
+/// Tokens every sample must start with (the seed's autocompletion and, later, editing tools). Each
+/// stage's prefix excludes its start token. `edges` is used only when `nodes` is complete (ends
+/// with the stop token) and `params` only when `edges` is complete too; a prefix token that breaks
+/// a validity rule is an error.
+struct GraphPrefix {
+  std::vector<int> node_types, node_depths;  ///< same length
+  std::vector<int> edges;                   ///< slot-list pointers (in, out, in, out, ..., [1 = stop])
+  std::vector<int> params;                  ///< parameter tokens
+};
+
+/// Settings of sample_graphs().
+struct SampleOptions {
+  int count = 30;
+  std::uint64_t seed = 0;
+  double top_p = 0.9;        ///< nucleus: keep the most likely tokens up to this probability
+  double temperature = 1.0;
+  int batch = 32;            ///< samples decoded together
+  /// One prefix for every sample, or one per sample (count entries); empty: none.
+  std::vector<GraphPrefix> prefixes;
+};
+
+/// One sampled graph. `ok` false when sampling ran into a dead end (no valid token left); the
+/// graph is then empty and `error` says where.
+struct SampledGraph {
+  bool ok = false;
+  std::string error;
+  Graph graph;                 ///< nodes "n<index>_<type>", unconnected nodes removed
+  GraphSequences sequences;    ///< of the final graph (after the removal)
+  int removed_nodes = 0;       ///< nodes that reached no output
+};
+
+/// Samples `count` graphs; the same seed gives the same graphs on every machine and for every
+/// batch size (each sample has its own random stream). `condition`: one vector (dim) for every
+/// sample, count x dim, or undefined for unconditional sampling. ModelError when the model lacks a
+/// trained part or the condition has the wrong size.
+MATGRAPH_API std::vector<SampledGraph> sample_graphs(const Model& model, const at::Tensor& condition,
+                                                     const SampleOptions& opts = {});
+
+/// Whether a graph is usable: it validates and its maps at `resolution` are finite and not all
+/// constant. Returns an empty string, or why not.
+MATGRAPH_API std::string check_generated(const Graph& g, int resolution = 128, Maps* maps = nullptr);
+
+/// Settings of generate().
+struct GenerateOptions {
+  int count = 30;               ///< materials returned (valid ones; more are sampled to replace invalid)
+  int max_attempts = 0;         ///< graphs sampled at most (0: 3 x count)
+  std::uint64_t seed = 0;
+  double top_p = 0.9;
+  int batch = 32;
+  int resolution = 256;         ///< of the maps and renders
+  int rank_resolution = 128;    ///< of the renders compared with the prompt
+  /// Called after each sampled batch with (valid so far, sampled so far); false stops early.
+  std::function<bool(int valid, int sampled)> progress;
+};
+
+/// A generated material.
+struct GeneratedMaterial {
+  Graph graph;
+  Maps maps;
+  at::Tensor render;        ///< 3 x R x R
+  double distance = -1.0;   ///< squared descriptor distance to the prompt (-1 without a prompt)
+  std::int64_t sample = 0;  ///< index among the sampled graphs
+};
+
+struct GenerateResult {
+  std::vector<GeneratedMaterial> materials;  ///< closest to the prompt first (sampling order without one)
+  int sampled = 0, invalid = 0;
+  std::vector<std::string> invalid_reasons;  ///< one per invalid sample
+  double sample_seconds = 0.0, evaluate_seconds = 0.0;
+};
+
+/// Generates materials for an image prompt (3 x H x W sRGB in [0, 1], any size >= 16 px; undefined
+/// for unconditional generation) with the model's encoder. EvalError for a bad image.
+MATGRAPH_API GenerateResult generate(const Model& model, const at::Tensor& image, const GenerateOptions& opts = {});
+
+}  // namespace matgraph

@@ -1,0 +1,402 @@
+// Training: teacher forcing, AdamW, validation, best checkpoint, resumable state, logs.
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <numeric>
+#include <random>
+#include <thread>
+
+#include "matgraph/io.hpp"
+#include "models/impl.hpp"
+#include "models/training_data.hpp"
+
+namespace matgraph {
+
+namespace fs = std::filesystem;
+using json = nlohmann::ordered_json;
+using namespace models_detail;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+/// AdamW over a part's tensors (decoupled weight decay on matrices only).
+struct AdamW {
+  std::vector<std::string> names;
+  std::vector<at::Tensor> params, m, v;
+  std::int64_t t = 0;
+  explicit AdamW(const std::map<std::string, at::Tensor>& ps) {
+    for (const auto& [k, p] : ps) {
+      names.push_back(k);
+      params.push_back(p);
+      m.push_back(at::zeros_like(p));
+      v.push_back(at::zeros_like(p));
+    }
+  }
+  void step(double lr, double wd) {
+    at::NoGradGuard ng;
+    ++t;
+    const double b1 = 0.9, b2 = 0.99, eps = 1e-8;
+    const double c1 = 1.0 - std::pow(b1, static_cast<double>(t)), c2 = 1.0 - std::pow(b2, static_cast<double>(t));
+    for (std::size_t i = 0; i < params.size(); ++i) {
+      at::Tensor& p = params[i];
+      const at::Tensor& g = p.grad();
+      if (!g.defined()) continue;
+      m[i].mul_(b1).add_(g, 1.0 - b1);
+      v[i].mul_(b2).addcmul_(g, g, 1.0 - b2);
+      if (wd > 0 && p.dim() >= 2) p.mul_(1.0 - lr * wd);
+      p.addcdiv_(m[i], (v[i] / c2).sqrt_().add_(eps), -lr / c1);
+    }
+  }
+};
+
+struct SavedState {
+  bool found = false, done = false;
+  int epoch = 0;
+  std::int64_t step = 0;  // global step within the part
+  double best = -1.0;
+};
+
+std::string state_path(const std::string& out, ModelPart p) {
+  return (fs::path(out) / "train_state" / (std::string(to_string(p)) + ".safetensors")).string();
+}
+
+void save_state(const std::string& out, ModelPart p, const AdamW& opt, const SavedState& s) {
+  fs::create_directories(fs::path(out) / "train_state");
+  std::map<std::string, at::Tensor> t;
+  for (std::size_t i = 0; i < opt.names.size(); ++i) {
+    t["w." + opt.names[i]] = opt.params[i].detach().contiguous();
+    t["m." + opt.names[i]] = opt.m[i].contiguous();
+    t["v." + opt.names[i]] = opt.v[i].contiguous();
+  }
+  write_safetensors(state_path(out, p), t,
+                    {{"format", "matgraph.train_state"},
+                     {"epoch", std::to_string(s.epoch)},
+                     {"step", std::to_string(s.step)},
+                     {"adam_t", std::to_string(opt.t)},
+                     {"best", fmt::format("{:.17g}", s.best)},
+                     {"done", s.done ? "1" : "0"}});
+}
+
+SavedState load_state(const std::string& out, ModelPart p, AdamW& opt) {
+  SavedState s;
+  const std::string path = state_path(out, p);
+  if (!fs::exists(path)) return s;
+  SafeTensors st = read_safetensors(path);
+  at::NoGradGuard ng;
+  for (std::size_t i = 0; i < opt.names.size(); ++i) {
+    for (auto [prefix, dst] : {std::pair<const char*, at::Tensor*>{"w.", &opt.params[i]}, {"m.", &opt.m[i]}, {"v.", &opt.v[i]}}) {
+      auto it = st.tensors.find(prefix + opt.names[i]);
+      if (it == st.tensors.end() || it->second.sizes() != dst->sizes())
+        throw ModelError(fmt::format("{}: training state does not match the model (tensor '{}')", path, opt.names[i]));
+      dst->copy_(it->second);
+    }
+  }
+  s.found = true;
+  s.epoch = std::stoi(st.metadata.at("epoch"));
+  s.step = std::stoll(st.metadata.at("step"));
+  opt.t = std::stoll(st.metadata.at("adam_t"));
+  s.best = std::stod(st.metadata.at("best"));
+  s.done = st.metadata.at("done") == "1";
+  return s;
+}
+
+/// Batches of one epoch: shuffled, grouped by similar length (less padding), batch order shuffled.
+std::vector<std::vector<std::int64_t>> epoch_batches(ModelPart part, const SplitData& data, int batch, std::uint64_t seed) {
+  std::vector<std::int64_t> idx(data.samples.size());
+  std::iota(idx.begin(), idx.end(), 0);
+  std::mt19937_64 rng(seed);
+  std::shuffle(idx.begin(), idx.end(), rng);
+  const std::size_t group = static_cast<std::size_t>(batch) * 32;
+  for (std::size_t g = 0; g < idx.size(); g += group) {
+    auto e = idx.begin() + static_cast<std::ptrdiff_t>(std::min(idx.size(), g + group));
+    std::stable_sort(idx.begin() + static_cast<std::ptrdiff_t>(g), e,
+                     [&](std::int64_t a, std::int64_t b) { return sample_length(part, data, a) < sample_length(part, data, b); });
+  }
+  // At most `batch` sequences, and at most batch x 320 padded tokens (long parameter sequences
+  // come in smaller batches: attention memory grows with the square of the length).
+  const std::int64_t budget = static_cast<std::int64_t>(batch) * 320;
+  std::vector<std::vector<std::int64_t>> out;
+  std::vector<std::int64_t> cur;
+  std::int64_t longest = 0;
+  for (std::int64_t i : idx) {
+    const std::int64_t len = sample_length(part, data, i);
+    if (!cur.empty() && (static_cast<int>(cur.size()) == batch || static_cast<std::int64_t>(cur.size() + 1) * std::max(longest, len) > budget)) {
+      out.push_back(std::move(cur));
+      cur.clear();
+      longest = 0;
+    }
+    cur.push_back(i);
+    longest = std::max(longest, len);
+  }
+  if (!cur.empty()) out.push_back(std::move(cur));
+  std::shuffle(out.begin(), out.end(), rng);
+  return out;
+}
+
+double validate(ModelPart part, const Model& model, const SplitData& val, int batch) {
+  if (val.samples.empty()) return -1.0;
+  at::NoGradGuard ng;
+  double sum = 0.0;
+  std::int64_t count = 0;
+  for (const auto& idx : epoch_batches(part, val, batch, 1)) {
+    Batch b = make_batch(part, val, idx, model.vocabulary(), 0.0, 0);
+    if (b.count == 0) continue;
+    sum += batch_loss(part, model, b).item<double>() * static_cast<double>(b.count);
+    count += b.count;
+  }
+  return count ? sum / static_cast<double>(count) : -1.0;
+}
+
+struct LogRow {
+  std::string part;
+  int epoch;
+  std::int64_t step;
+  double lr, train, val, best, elapsed;
+};
+
+void write_log(const std::string& out, const std::vector<LogRow>& rows, TrainReport& rep) {
+  std::string csv = "part,epoch,step,lr,train_loss,val_loss,best_val_loss,elapsed_s\n";
+  for (const auto& r : rows)
+    csv += fmt::format("{},{},{},{:.3g},{:.5f},{:.5f},{:.5f},{:.1f}\n", r.part, r.epoch, r.step, r.lr, r.train, r.val, r.best, r.elapsed);
+  rep.log_csv = (fs::path(out) / "train_log.csv").string();
+  write_text_atomic(rep.log_csv, csv);
+  std::vector<PlotSeries> series;
+  for (const char* p : {"nodes", "edges", "params"}) {
+    PlotSeries tr{std::string(p) + " train", {}}, va{std::string(p) + " val", {}};
+    for (const auto& r : rows)
+      if (r.part == p) {
+        tr.values.push_back(r.train);
+        va.values.push_back(r.val > 0 ? r.val : std::nan(""));
+      }
+    if (!tr.values.empty()) {
+      series.push_back(tr);
+      series.push_back(va);
+    }
+  }
+  if (series.empty()) return;
+  rep.loss_png = (fs::path(out) / "loss.png").string();
+  try {
+    write_image(rep.loss_png, line_plot(series, "loss per validation (cross-entropy per token)", true));
+  } catch (const Error& e) {
+    logger()->warn("could not draw the loss curve: {}", e.what());
+  }
+}
+
+std::vector<LogRow> read_log(const std::string& out) {
+  std::vector<LogRow> rows;
+  std::ifstream f(fs::path(out) / "train_log.csv");
+  std::string line;
+  std::getline(f, line);
+  while (std::getline(f, line)) {
+    LogRow r{};
+    char part[16] = {};
+    if (std::sscanf(line.c_str(), "%15[^,],%d,%ld,%lf,%lf,%lf,%lf,%lf", part, &r.epoch, &r.step, &r.lr, &r.train, &r.val, &r.best,
+                    &r.elapsed) == 8) {
+      r.part = part;
+      rows.push_back(r);
+    }
+  }
+  return rows;
+}
+
+}  // namespace
+
+TrainReport train(const TrainOptions& o) {
+  const auto t0 = Clock::now();
+  if (o.data.empty()) throw Error("train: no dataset folder given");
+  if (o.out.empty()) throw Error("train: no model folder given");
+  if (o.epochs < 1 || o.batch < 1 || !(o.lr > 0) || o.validations_per_epoch < 1)
+    throw Error("train: epochs, batch, learning rate and validations per epoch must be positive");
+  if (o.parts.empty()) throw Error("train: no model part chosen");
+  if (o.threads > 0) set_num_threads(o.threads);
+  else set_num_threads(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+
+  Dataset train_ds(o.data, "train");
+  Dataset val_ds(o.data, "val");
+  if (train_ds.size() == 0) throw Error(fmt::format("train: dataset '{}' has no training samples", o.data));
+  const json manifest = json::parse(train_ds.manifest_json());
+  const std::string encoder = manifest.at("settings").at("encoder").at("name").get<std::string>();
+  const std::int64_t dim = manifest.at("settings").at("encoder").at("dim").get<std::int64_t>();
+
+  const auto train_which = choose_samples(train_ds.size(), o.max_samples, o.seed);
+  const bool existing = fs::exists(fs::path(o.out) / "config.json");
+  if (o.resume && !fs::exists(fs::path(o.out) / "train_state"))
+    throw Error(fmt::format("train: --resume, but '{}' holds no saved training state", o.out));
+  std::unique_ptr<Model> model;
+  if (existing) {
+    model = std::make_unique<Model>(Model::load(o.out));
+    if (model->encoder() != encoder || model->condition_dim() != dim)
+      throw ModelError(fmt::format("train: the model in '{}' reads '{}' conditions ({}), the dataset has '{}' ({})", o.out, model->encoder(),
+                                   model->condition_dim(), encoder, dim));
+  } else {
+    // Vocabulary from (up to 8000 of) the training graphs; ranges beyond it are clamped.
+    std::vector<Graph> graphs;
+    for (std::int64_t i : choose_samples(static_cast<std::int64_t>(train_which.size()), 8000, o.seed + 1))
+      graphs.push_back(train_ds.at(train_which[static_cast<std::size_t>(i)]).graph);
+    model = std::make_unique<Model>(Vocabulary::fit(graphs), o.config, encoder, dim, o.seed);
+  }
+  Model& m = *model;
+  logger()->info("train: reading {} training and {} validation samples of '{}'", train_which.size(), val_ds.size(), o.data);
+  SplitData train_data = prepare_split(train_ds, train_which, m);
+  SplitData val_data = prepare_split(val_ds, choose_samples(val_ds.size(), 0, 0), m);
+  if (train_data.samples.empty()) throw Error("train: no training sample fits the model's vocabulary and limits");
+  if (!existing) {
+    at::Tensor c = train_data.conditions;
+    m.set_condition_statistics(c.mean(0), c.std(0));
+  }
+  logger()->info("train: {} training sequences ({} structures, {} left out), {} validation", train_data.samples.size(),
+                 train_data.structures.size(), train_data.skipped, val_data.samples.size());
+
+  TrainReport rep;
+  std::vector<LogRow> rows = o.resume ? read_log(o.out) : std::vector<LogRow>{};
+  json info = json::parse(m.training_info().empty() ? "{}" : m.training_info());
+  info["data"] = o.data;
+  if (!o.command.empty()) info["command"] = o.command;
+  info["train_samples"] = train_data.samples.size();
+  info["val_samples"] = val_data.samples.size();
+
+  for (ModelPart part : o.parts) {
+    const auto tp = Clock::now();
+    const int epochs = o.part_epochs.count(part) ? o.part_epochs.at(part) : o.epochs;
+    AdamW opt(m.parameters(part));
+    SavedState st;
+    if (o.resume) st = load_state(o.out, part, opt);
+    TrainReport::Part pr;
+    pr.part = part;
+    pr.epochs = epochs;
+    pr.train_sequences = static_cast<std::int64_t>(train_data.samples.size());
+    pr.val_sequences = static_cast<std::int64_t>(val_data.samples.size());
+    pr.skipped = train_data.skipped;
+    if (st.done) {
+      logger()->info("train: {} already finished in the saved state", to_string(part));
+      pr.best_val_loss = st.best;
+      rep.parts.push_back(pr);
+      continue;
+    }
+    auto batches_of = [&](int epoch) {
+      return epoch_batches(part, train_data, o.batch,
+                           o.seed * 1000003ULL + static_cast<std::uint64_t>(epoch) * 7919ULL + static_cast<std::uint64_t>(part));
+    };
+    // Batches per epoch differ slightly with the shuffle (token budget): use the largest count
+    // bound, the first epoch's, and let shorter epochs end early.
+    const std::int64_t per_epoch = static_cast<std::int64_t>(batches_of(0).size());
+    const std::int64_t total = per_epoch * epochs;
+    const std::int64_t warmup = std::min<std::int64_t>(200, std::max<std::int64_t>(1, total / 20));
+    auto lr_at = [&](std::int64_t s) {
+      if (s < warmup) return o.lr * static_cast<double>(s + 1) / static_cast<double>(warmup);
+      const double x = static_cast<double>(s - warmup) / static_cast<double>(std::max<std::int64_t>(1, total - warmup));
+      return o.lr * (0.1 + 0.9 * 0.5 * (1.0 + std::cos(M_PI * std::min(1.0, x))));
+    };
+    std::vector<std::int64_t> checkpoints;  // steps (within an epoch) after which to validate
+    for (int k = 1; k <= o.validations_per_epoch; ++k) checkpoints.push_back(per_epoch * k / o.validations_per_epoch);
+    double best = st.best, running = 0.0, last_val = -1.0;
+    std::int64_t step = st.step, running_n = 0;
+    const std::int64_t start = step;
+    bool stop = false;
+    const auto params = m.parameters(part);
+    for (int epoch = st.epoch; epoch < epochs && !stop; ++epoch) {
+      const auto batches = batches_of(epoch);
+      const std::int64_t n_batches = std::min<std::int64_t>(per_epoch, static_cast<std::int64_t>(batches.size()));
+      for (std::int64_t k = step - static_cast<std::int64_t>(epoch) * per_epoch; k < per_epoch && !stop; ++k) {
+        // (a shorter epoch counts its missing steps as done)
+        Batch b = k < n_batches ? make_batch(part, train_data, batches[static_cast<std::size_t>(k)], m.vocabulary(),
+                                             m.config().condition_dropout, o.seed + static_cast<std::uint64_t>(step) * 31ULL)
+                                : Batch{};
+        if (b.count > 0) {
+          for (const auto& [name, p] : params)
+            if (p.grad().defined()) p.mutable_grad().zero_();
+          at::Tensor loss = batch_loss(part, m, b);
+          loss.backward();
+          std::vector<at::Tensor> grads;
+          for (const auto& [name, p] : params)
+            if (p.grad().defined()) grads.push_back(p.grad());
+          if (o.all_reduce) o.all_reduce(grads);
+          if (o.clip > 0) {
+            double sq = 0.0;
+            for (const auto& g : grads) sq += g.pow(2).sum().item<double>();
+            const double norm = std::sqrt(sq);
+            if (norm > o.clip)
+              for (auto& g : grads) g.mul_(o.clip / (norm + 1e-12));
+          }
+          opt.step(lr_at(step), o.weight_decay);
+          const double l = loss.item<double>();
+          running = running_n == 0 ? l : 0.98 * running + 0.02 * l;
+          ++running_n;
+        }
+        ++step;
+        const std::int64_t in_epoch = step - static_cast<std::int64_t>(epoch) * per_epoch;
+        const bool check = std::find(checkpoints.begin(), checkpoints.end(), in_epoch) != checkpoints.end();
+        if (check) {
+          last_val = validate(part, m, val_data, o.batch);
+          const double crit = last_val >= 0 ? last_val : running;
+          if (best < 0 || crit < best) {
+            best = crit;
+            m.set_trained(part, true);
+            info["parts"][to_string(part)] = {{"best_val_loss", best}, {"epoch", epoch + 1}, {"step", step},
+                                              {"parameters", m.num_parameters(part)}};
+            m.set_training_info(info.dump());
+            m.save(o.out);
+          }
+          SavedState now{true, false, in_epoch == per_epoch ? epoch + 1 : epoch, step, best};
+          save_state(o.out, part, opt, now);
+          rows.push_back({to_string(part), epoch + 1, step, lr_at(step), running, last_val, best, since(t0)});
+          write_log(o.out, rows, rep);
+          logger()->info("train: {} epoch {} step {}: train {:.4f}, val {:.4f}, best {:.4f}", to_string(part), epoch + 1, step, running,
+                         last_val, best);
+        }
+        if (o.progress) {
+          TrainProgress p;
+          p.part = part;
+          p.epoch = epoch + 1;
+          p.epochs = epochs;
+          p.step = step;
+          p.steps = total;
+          p.loss = running;
+          p.val_loss = last_val;
+          p.best_val_loss = best;
+          p.elapsed_s = since(tp);
+          p.eta_s = step > start ? p.elapsed_s / static_cast<double>(step - start) * static_cast<double>(total - step) : 0.0;
+          if (!o.progress(p)) {
+            stop = true;
+            rep.cancelled = true;
+            save_state(o.out, part, opt, {true, false, in_epoch == per_epoch ? epoch + 1 : epoch, step, best});
+          }
+        }
+      }
+    }
+    if (!stop) save_state(o.out, part, opt, {true, true, epochs, step, best});
+    pr.steps = step;
+    pr.best_val_loss = best;
+    pr.final_train_loss = running;
+    pr.seconds = since(tp);
+    info["parts"][to_string(part)]["seconds"] = pr.seconds;
+    rep.parts.push_back(pr);
+    // Continue with this part's best weights (the ones saved), not its last ones.
+    if (fs::exists(fs::path(o.out) / "config.json")) {
+      Model best_model = Model::load(o.out);
+      const auto best_params = best_model.parameters(part);
+      at::NoGradGuard ng;
+      for (auto& [name, t] : m.parameters(part)) t.copy_(best_params.at(name));
+    }
+    if (stop) break;
+  }
+  rep.seconds = since(t0);
+  // Record the final timings in the saved model (weights stay those of the best validation).
+  if (fs::exists(fs::path(o.out) / "config.json")) {
+    Model saved = Model::load(o.out);
+    info["seconds"] = rep.seconds;
+    saved.set_training_info(info.dump());
+    saved.save(o.out);
+  }
+  return rep;
+}
+
+}  // namespace matgraph

@@ -1,0 +1,130 @@
+// Stage 1: the node sequence (flipped BFS order: depth never rises, by at most 1 per step; the
+// outputs at depth 0, each at most once; stop only after them; node and slot budgets).
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "sampling/internal.hpp"
+
+namespace matgraph::sampling_detail {
+
+void sample_nodes(const Model& m, const at::Tensor& cond, Batch& b, const SampleOptions& o) {
+  const Vocabulary& v = m.vocabulary();
+  const ModelConfig& c = m.config();
+  const Registry& reg = Registry::global();
+  const int T = v.num_types(), V = v.node_vocab();
+  std::vector<char> is_output(static_cast<std::size_t>(T));
+  std::vector<int> slots_of(static_cast<std::size_t>(T));
+  for (int i = 0; i < T; ++i) {
+    const NodeType& nt = reg.at(v.type_name(i));
+    is_output[static_cast<std::size_t>(i)] = !nt.output_usage.empty();
+    slots_of[static_cast<std::size_t>(i)] = static_cast<int>(nt.inputs.size() + nt.outputs.size());
+  }
+  const auto B = static_cast<std::int64_t>(b.size());
+  const int cap = c.max_nodes + 2;
+  DecodeState st = m.begin_nodes(cond, B, cap);
+  std::vector<char> done(b.size(), 0);
+  std::vector<int> slots_used(b.size(), 0);
+  std::vector<std::vector<char>> used_outputs(b.size(), std::vector<char>(static_cast<std::size_t>(T), 0));
+  for (Draft* d : b) {
+    d->nodes.types = {v.node_start()};
+    d->nodes.depths = {0};
+  }
+  for (int t = 0; t + 1 < cap; ++t) {
+    bool any = false;
+    NodeStepInput in;
+    for (std::size_t k = 0; k < b.size(); ++k) {
+      const Draft& d = *b[k];
+      if (d.failed) done[k] = 1;
+      any = any || !done[k];
+      in.type.push_back(done[k] ? v.node_stop() : d.nodes.types.back());
+      in.depth.push_back(done[k] ? 0 : d.nodes.depths.back());
+    }
+    if (!any) break;
+    at::Tensor h = m.step_nodes(st, in);
+    at::Tensor dl = m.node_depth_logits(h).contiguous();
+    const auto D = dl.size(1);
+    std::vector<int> next_depth(b.size(), 0);
+    for (std::size_t k = 0; k < b.size(); ++k) {
+      if (done[k]) continue;
+      Draft& d = *b[k];
+      const int cur = d.nodes.depths.back(), n = t;  // nodes emitted so far
+      std::vector<char> allowed(static_cast<std::size_t>(D), 0);
+      if (t == 0) {
+        for (int x = 1; x < std::min<std::int64_t>(D, c.max_depth + 1); ++x) allowed[static_cast<std::size_t>(x)] = 1;
+      } else if (cur == 0) {
+        allowed[0] = 1;
+      } else if (n + cur >= c.max_nodes) {
+        allowed[static_cast<std::size_t>(cur - 1)] = 1;  // only just enough nodes left to reach the outputs
+      } else {
+        allowed[static_cast<std::size_t>(cur)] = 1;
+        allowed[static_cast<std::size_t>(cur - 1)] = 1;
+      }
+      int nd = -1;
+      const bool forced = d.prefix && t < static_cast<int>(d.prefix->node_types.size());
+      if (forced) {
+        nd = d.prefix->node_depths[static_cast<std::size_t>(t)];
+        if (nd < 0 || nd >= D || !allowed[static_cast<std::size_t>(nd)])
+          d.fail(fmt::format("node prefix position {}: depth {} breaks the order rules", t + 1, nd));
+      } else {
+        nd = nucleus(dl[static_cast<std::int64_t>(k)].data_ptr<float>(), allowed, o.top_p, o.temperature, d.rng);
+      }
+      if (nd < 0) d.fail(fmt::format("node {}: no valid depth", t));
+      next_depth[k] = std::max(nd, 0);
+    }
+    at::Tensor tl = m.node_type_logits(h, next_depth).contiguous();
+    for (std::size_t k = 0; k < b.size(); ++k) {
+      if (done[k]) continue;
+      Draft& d = *b[k];
+      if (d.failed) {
+        done[k] = 1;
+        continue;
+      }
+      const int nd = next_depth[k], cur = d.nodes.depths.back();
+      std::vector<char> allowed(static_cast<std::size_t>(V), 0);
+      bool any_output = false;
+      for (int i = 0; i < T; ++i) any_output = any_output || used_outputs[k][static_cast<std::size_t>(i)];
+      if (t < c.max_nodes)
+        for (int i = 0; i < T; ++i) {
+          const auto ii = static_cast<std::size_t>(i);
+          if ((nd == 0) != static_cast<bool>(is_output[ii])) continue;
+          if (is_output[ii] && used_outputs[k][ii]) continue;
+          const int reserve = nd > 0 ? 2 * nd : 0;  // room for a chain down to the outputs
+          if (slots_used[k] + slots_of[ii] + reserve > c.max_slots) continue;
+          allowed[ii] = 1;
+        }
+      if (nd == 0 && cur == 0 && any_output) allowed[static_cast<std::size_t>(v.node_stop())] = 1;
+      int tok = -1;
+      if (d.prefix && t < static_cast<int>(d.prefix->node_types.size())) {
+        tok = d.prefix->node_types[static_cast<std::size_t>(t)];
+        if (tok < 0 || tok >= V || !allowed[static_cast<std::size_t>(tok)]) {
+          d.fail(fmt::format("node prefix position {}: token {} breaks the validity rules", t + 1, tok));
+          done[k] = 1;
+          continue;
+        }
+      } else {
+        tok = nucleus(tl[static_cast<std::int64_t>(k)].data_ptr<float>(), allowed, o.top_p, o.temperature, d.rng);
+      }
+      if (tok < 0) {
+        d.fail(fmt::format("node {}: no valid node type (node or slot budget exhausted)", t));
+        done[k] = 1;
+        continue;
+      }
+      d.nodes.types.push_back(tok);
+      d.nodes.depths.push_back(tok == v.node_stop() ? 0 : nd);
+      if (tok == v.node_stop()) {
+        done[k] = 1;
+        continue;
+      }
+      slots_used[k] += slots_of[static_cast<std::size_t>(tok)];
+      if (is_output[static_cast<std::size_t>(tok)]) used_outputs[k][static_cast<std::size_t>(tok)] = 1;
+    }
+  }
+  for (Draft* d : b) {
+    if (!d->failed && d->nodes.types.back() != v.node_stop()) d->fail("node sequence did not end within the node budget");
+    d->nodes.positions.clear();
+    for (std::size_t p = 0; p < d->nodes.types.size(); ++p) d->nodes.positions.push_back(static_cast<int>(p));
+  }
+}
+
+}  // namespace matgraph::sampling_detail

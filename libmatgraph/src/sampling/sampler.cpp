@@ -1,0 +1,119 @@
+// sample_graphs: the three stages over batches of drafts, then graphs; check_generated.
+#include <ATen/Parallel.h>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <atomic>
+#include <thread>
+
+#include "sampling/internal.hpp"
+
+namespace matgraph {
+
+using namespace sampling_detail;
+
+std::vector<SampledGraph> sample_graphs(const Model& m, const at::Tensor& condition, const SampleOptions& o) {
+  for (ModelPart p : {ModelPart::Nodes, ModelPart::Edges, ModelPart::Params})
+    if (!m.trained(p)) throw ModelError(fmt::format("the model's {} part is not trained", to_string(p)));
+  if (o.count < 0) throw Error("sample: count must not be negative");
+  if (o.batch < 1) throw Error("sample: batch must be positive");
+  if (!(o.top_p > 0.0 && o.top_p <= 1.0)) throw Error("sample: top_p must be in (0, 1]");
+  if (!(o.temperature > 0.0)) throw Error("sample: temperature must be positive");
+  if (!o.prefixes.empty() && o.prefixes.size() != 1 && static_cast<int>(o.prefixes.size()) != o.count)
+    throw Error(fmt::format("sample: {} prefixes for {} samples (give one, or one per sample)", o.prefixes.size(), o.count));
+  for (const GraphPrefix& p : o.prefixes)
+    if (p.node_types.size() != p.node_depths.size()) throw Error("sample: a prefix has node types and depths of different lengths");
+  at::Tensor cond;
+  if (condition.defined()) {
+    cond = condition.to(at::kFloat);
+    if (cond.dim() == 1) cond = cond.unsqueeze(0);
+    if (cond.dim() != 2 || cond.size(1) != m.condition_dim() || (cond.size(0) != 1 && cond.size(0) != o.count))
+      throw ModelError(fmt::format("sample: the condition must be {} numbers, or count x {}; got {}", m.condition_dim(),
+                                   m.condition_dim(), fmt::join(condition.sizes(), "x")));
+    if (!at::isfinite(cond).all().item<bool>()) throw ModelError("sample: the condition holds non-finite values");
+  }
+  std::vector<Draft> drafts(static_cast<std::size_t>(o.count));
+  for (int i = 0; i < o.count; ++i) {
+    std::seed_seq seq{static_cast<std::uint32_t>(o.seed), static_cast<std::uint32_t>(o.seed >> 32), static_cast<std::uint32_t>(i), 0x6d67u};
+    drafts[static_cast<std::size_t>(i)].rng.seed(seq);
+    if (!o.prefixes.empty()) drafts[static_cast<std::size_t>(i)].prefix = &o.prefixes[o.prefixes.size() == 1 ? 0 : static_cast<std::size_t>(i)];
+  }
+  // Chunks of at most `batch` drafts decode in lockstep; chunks run on one worker thread per core
+  // with one intra-op thread each (tiny per-step operations gain nothing from intra-op threads).
+  const int workers_max = std::max(1, num_threads());
+  const int chunk = std::max(1, std::min(o.batch, (o.count + workers_max - 1) / workers_max));
+  std::vector<std::pair<int, int>> chunks;
+  for (int start = 0; start < o.count; start += chunk) chunks.emplace_back(start, std::min(chunk, o.count - start));
+  auto run_chunk = [&](const std::pair<int, int>& ch) {
+    const auto [start, n] = ch;
+    Batch b;
+    for (int i = 0; i < n; ++i) b.push_back(&drafts[static_cast<std::size_t>(start + i)]);
+    at::Tensor c = !cond.defined() ? cond : cond.size(0) == 1 ? cond.expand({n, cond.size(1)}) : cond.narrow(0, start, n);
+    sample_nodes(m, c, b, o);
+    sample_edges(m, c, b, o);
+    for (Draft* d : b)
+      if (!d->failed) prune(m, *d);
+    sample_params(m, c, b, o);
+  };
+  const int workers = std::min<int>(workers_max, static_cast<int>(chunks.size()));
+  const int old_threads = at::get_num_threads();
+  at::set_num_threads(1);
+  std::atomic<std::size_t> next{0};
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(std::max(workers, 1)));
+  auto work = [&](int w) {
+    try {
+      for (std::size_t i; (i = next.fetch_add(1)) < chunks.size();) run_chunk(chunks[i]);
+    } catch (...) {
+      errors[static_cast<std::size_t>(w)] = std::current_exception();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int w = 1; w < workers; ++w) pool.emplace_back(work, w);
+  work(0);
+  for (auto& t : pool) t.join();
+  at::set_num_threads(old_threads);
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  std::vector<SampledGraph> out(drafts.size());
+  for (std::size_t i = 0; i < drafts.size(); ++i) {
+    Draft& d = drafts[i];
+    SampledGraph& s = out[i];
+    s.removed_nodes = d.removed;
+    if (!d.failed) {
+      try {
+        d.final_seq.params.tokens = d.param_tokens;
+        s.graph = delinearize(d.final_seq.nodes, d.final_seq.edges, d.final_seq.params, m.vocabulary());
+        s.graph.name = fmt::format("sample_{}", i);
+        s.sequences = std::move(d.final_seq);
+        s.ok = true;
+      } catch (const Error& e) {
+        d.fail(e.what());
+      }
+    }
+    if (d.failed) s.error = d.error;
+  }
+  return out;
+}
+
+std::string check_generated(const Graph& g, int resolution, Maps* maps_out) {
+  try {
+    validate(g);
+    EvalOptions eo;
+    eo.resolution = resolution;
+    Maps maps = evaluate(g, eo);
+    bool varies = false;
+    for (const char* u : {"basecolor", "normal", "roughness", "metallic"}) {
+      at::Tensor t = maps.get(u);
+      if (!t.defined()) continue;
+      if (!at::isfinite(t).all().item<bool>()) return fmt::format("the {} map has non-finite values", u);
+      if ((t.amax({-2, -1}) - t.amin({-2, -1})).max().item<double>() > 1.0 / 255.0) varies = true;
+    }
+    if (!varies) return "every map is constant";
+    if (maps_out) *maps_out = std::move(maps);
+    return {};
+  } catch (const Error& e) {
+    return e.what();
+  }
+}
+
+}  // namespace matgraph

@@ -1,0 +1,296 @@
+// The models area (networks, model folder, training) and the sampling area (validity rules,
+// determinism, prefixes, generation).
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <cmath>
+#include <fstream>
+
+#include "matgraph/matgraph.hpp"
+#include "support.hpp"
+
+using namespace matgraph;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<Graph> library_graphs() {
+  std::vector<Graph> out;
+  for (auto b : load_base_graphs({mgtest::source_path("libmatgraph/data/base_graphs")})) {
+    clean_graph(b.graph);
+    for (auto& g : split_switches(b.graph)) out.push_back(g.graph);
+  }
+  return out;
+}
+
+const std::vector<Graph>& graphs() {
+  static const std::vector<Graph> g = library_graphs();
+  return g;
+}
+
+ModelConfig small_config() {
+  ModelConfig c;
+  c.nodes = {16, 1, 2};
+  c.edges = {16, 1, 2};
+  c.params = {24, 2, 2};
+  c.slot_encoder_layers = 1;
+  c.node_encoder_layers = 1;
+  c.gcn_layers = 2;
+  return c;
+}
+
+/// A randomly initialised model whose parts count as trained (sampling rules do not depend on
+/// the weights, so every sample must still be valid).
+Model random_model(std::uint64_t seed = 3) {
+  Model m(Vocabulary::fit(graphs()), small_config(), "texture", 300, seed);
+  for (ModelPart p : {ModelPart::Nodes, ModelPart::Edges, ModelPart::Params}) m.set_trained(p, true);
+  return m;
+}
+
+double max_diff(const at::Tensor& a, const at::Tensor& b) {
+  at::Tensor fa = a.masked_fill(at::isinf(a), 0), fb = b.masked_fill(at::isinf(b), 0);
+  return (fa - fb).abs().max().item<double>();
+}
+
+}  // namespace
+
+TEST_CASE("incremental decoding gives the teacher-forced logits", "[models]") {
+  Model m = random_model();
+  const Vocabulary& v = m.vocabulary();
+  at::NoGradGuard ng;
+  const at::Tensor cond = at::randn({1, 300});
+  for (std::size_t gi : {std::size_t{0}, graphs().size() / 2}) {
+    const GraphSequences s = linearize(graphs()[gi], v);
+    // Nodes.
+    const auto T = static_cast<std::int64_t>(s.nodes.types.size());
+    at::Tensor types = at::tensor(std::vector<std::int64_t>(s.nodes.types.begin(), s.nodes.types.end())).unsqueeze(0);
+    at::Tensor depths = at::tensor(std::vector<std::int64_t>(s.nodes.depths.begin(), s.nodes.depths.end())).unsqueeze(0);
+    at::Tensor pos = at::arange(T, at::kLong).unsqueeze(0);
+    auto [tl, dl] = m.forward_nodes(types, depths, pos, cond, {});
+    DecodeState st = m.begin_nodes(cond, 1, T);
+    for (std::int64_t t = 0; t + 1 < T; ++t) {
+      at::Tensor h = m.step_nodes(st, {{s.nodes.types[static_cast<std::size_t>(t)]}, {s.nodes.depths[static_cast<std::size_t>(t)]}});
+      CHECK(max_diff(m.node_depth_logits(h)[0], dl[0][t]) < 1e-4);
+      CHECK(max_diff(m.node_type_logits(h, {s.nodes.depths[static_cast<std::size_t>(t + 1)]})[0], tl[0][t]) < 1e-4);
+    }
+    // Edges.
+    auto [slots, mask] = slot_tensors({s.slots});
+    at::Tensor ptr = at::tensor(std::vector<std::int64_t>(s.edges.begin(), s.edges.end())).unsqueeze(0);
+    at::Tensor el = m.forward_edges(slots, mask, ptr, cond, {});
+    DecodeState se = m.begin_edges(cond, 1, slots, mask, ptr.size(1));
+    for (std::int64_t t = 0; t + 1 < ptr.size(1); ++t)
+      CHECK(max_diff(m.step_edges(se, {{s.edges[static_cast<std::size_t>(t)]}})[0], el[0][t]) < 1e-4);
+    // Parameters.
+    GraphTensors g = graph_tensors({&s.nodes}, {&s.slots}, {&s.edges});
+    const ParamSequence& p = s.params;
+    const auto P = static_cast<std::int64_t>(p.tokens.size());
+    at::Tensor ps = at::zeros({1, P, 6}, at::kLong);
+    std::vector<int> keys(p.tokens.size());
+    for (std::int64_t t = 0; t < P; ++t) {
+      const auto tt = static_cast<std::size_t>(t);
+      const int node = p.node_index[tt];
+      keys[tt] = p.param_ids[tt] >= 0 ? m.param_key(s.nodes.types[static_cast<std::size_t>(node) + 1], p.param_ids[tt]) : 0;
+      ps[0][t][0] = p.tokens[tt];
+      ps[0][t][1] = t;
+      ps[0][t][2] = keys[tt];
+      ps[0][t][3] = p.vector_index[tt];
+      ps[0][t][4] = p.array_index[tt];
+      ps[0][t][5] = node + 1;
+    }
+    at::Tensor pl = m.forward_params(g.nodes, g.node_mask, g.adjacency, ps, cond, {});
+    DecodeState sp = m.begin_params(cond, 1, g.nodes, g.node_mask, g.adjacency, P);
+    for (std::int64_t t = 0; t + 1 < P; ++t) {
+      const auto n = static_cast<std::size_t>(t + 1);
+      at::Tensor l = m.step_params(sp, {{p.tokens[n - 1]}, {keys[n]}, {p.vector_index[n]}, {p.array_index[n]}, {p.node_index[n] + 1}});
+      CHECK(max_diff(l[0], pl[0][t]) < 1e-4);
+    }
+  }
+}
+
+TEST_CASE("model folders round-trip and bad ones are clear errors", "[models]") {
+  Model m = random_model();
+  const fs::path dir = mgtest::temp_path("_model");
+  m.save(dir.string());
+  Model back = Model::load(dir.string());
+  CHECK(back.vocabulary() == m.vocabulary());
+  CHECK(back.trained(ModelPart::Params));
+  for (ModelPart p : {ModelPart::Nodes, ModelPart::Edges, ModelPart::Params}) {
+    const auto a = m.parameters(p), b = back.parameters(p);
+    REQUIRE(a.size() == b.size());
+    for (const auto& [k, t] : a) CHECK(at::equal(t, b.at(k)));
+  }
+  CHECK_THROWS_AS(Model::load((dir / "nothing").string()), ModelError);
+  // A truncated weights file.
+  {
+    std::ifstream in(dir / "weights.safetensors", std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::ofstream(dir / "weights.safetensors", std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() / 2);
+  }
+  CHECK_THROWS_AS(Model::load(dir.string()), ModelError);
+  m.save(dir.string());
+  // A newer format version and a foreign file.
+  std::string cfg = read_text((dir / "config.json").string());
+  std::string newer = cfg;
+  newer.replace(newer.find("\"version\": 1"), 12, "\"version\": 99");
+  write_text_atomic((dir / "config.json").string(), newer);
+  CHECK_THROWS_WITH(Model::load(dir.string()), Catch::Contains("newer"));
+  write_text_atomic((dir / "config.json").string(), "{\"format\": \"something else\"}");
+  CHECK_THROWS_AS(Model::load(dir.string()), ModelError);
+  write_text_atomic((dir / "config.json").string(), cfg);
+  CHECK_NOTHROW(Model::load(dir.string()));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("every sampled graph is structurally valid, even from random weights", "[sampling]") {
+  Model m = random_model();
+  SampleOptions o;
+  o.count = 24;
+  o.batch = 8;
+  o.seed = 11;
+  const auto samples = sample_graphs(m, at::randn({300}), o);
+  int ok = 0;
+  for (const auto& s : samples) {
+    if (!s.ok) {
+      INFO(s.error);
+      CHECK_FALSE(s.error.empty());
+      continue;
+    }
+    ++ok;
+    INFO(s.graph.to_json());
+    CHECK_NOTHROW(validate(s.graph));
+    CHECK(s.graph.nodes().size() + static_cast<std::size_t>(s.removed_nodes) <= 80);
+    // Round trip: the graph's own sequences give it back.
+    const GraphSequences again = linearize(s.graph, m.vocabulary());
+    CHECK(again.nodes.types == s.sequences.nodes.types);
+    CHECK(again.edges == s.sequences.edges);
+  }
+  CHECK(ok >= 20);
+}
+
+TEST_CASE("sampling is deterministic for a seed and independent of the batch size", "[sampling]") {
+  Model m = random_model();
+  SampleOptions a;
+  a.count = 6;
+  a.seed = 5;
+  a.batch = 6;
+  SampleOptions b = a;
+  b.batch = 2;
+  SampleOptions c = a;
+  c.seed = 6;
+  const auto sa = sample_graphs(m, {}, a), sb = sample_graphs(m, {}, b), sc = sample_graphs(m, {}, c);
+  int differ = 0;
+  for (std::size_t i = 0; i < sa.size(); ++i) {
+    CHECK(sa[i].ok == sb[i].ok);
+    if (sa[i].ok && sb[i].ok) CHECK(sa[i].graph.to_json() == sb[i].graph.to_json());
+    if (sa[i].ok && sc[i].ok && sa[i].graph.to_json() != sc[i].graph.to_json()) ++differ;
+  }
+  CHECK(differ > 0);
+}
+
+TEST_CASE("a prefix is kept, and a prefix that breaks the rules is reported", "[sampling]") {
+  Model m = random_model();
+  const GraphSequences s = linearize(graphs()[1], m.vocabulary());
+  GraphPrefix full;
+  full.node_types.assign(s.nodes.types.begin() + 1, s.nodes.types.end());
+  full.node_depths.assign(s.nodes.depths.begin() + 1, s.nodes.depths.end());
+  full.edges.assign(s.edges.begin() + 1, s.edges.end());
+  full.params.assign(s.params.tokens.begin() + 1, s.params.tokens.end());
+  SampleOptions o;
+  o.count = 2;
+  o.prefixes = {full};
+  for (const auto& r : sample_graphs(m, {}, o)) {
+    REQUIRE(r.ok);
+    CHECK(topology_id(r.graph) == topology_id(graphs()[1]));
+    CHECK(r.sequences.params.tokens == s.params.tokens);
+  }
+  GraphPrefix part;  // the first three nodes only: the rest is sampled
+  part.node_types.assign(s.nodes.types.begin() + 1, s.nodes.types.begin() + 4);
+  part.node_depths.assign(s.nodes.depths.begin() + 1, s.nodes.depths.begin() + 4);
+  o.prefixes = {part};
+  o.count = 4;
+  for (const auto& r : sample_graphs(m, {}, o))
+    if (r.ok) CHECK(r.graph.nodes().size() >= 1);
+  GraphPrefix bad;
+  bad.node_types = {m.vocabulary().node_stop()};
+  bad.node_depths = {0};
+  o.prefixes = {bad};
+  o.count = 1;
+  const auto r = sample_graphs(m, {}, o);
+  CHECK_FALSE(r[0].ok);
+  CHECK_THAT(r[0].error, Catch::Contains("prefix"));
+  o.prefixes = {bad, bad};
+  o.count = 3;
+  CHECK_THROWS_AS(sample_graphs(m, {}, o), Error);
+}
+
+TEST_CASE("sampling refuses untrained models and wrong conditions", "[sampling]") {
+  Model m(Vocabulary::fit(graphs()), small_config(), "texture", 300);
+  CHECK_THROWS_AS(sample_graphs(m, {}, {}), ModelError);
+  Model r = random_model();
+  CHECK_THROWS_AS(sample_graphs(r, at::zeros({7}), {}), ModelError);
+  SampleOptions o;
+  o.top_p = 0;
+  CHECK_THROWS_AS(sample_graphs(r, {}, o), Error);
+}
+
+TEST_CASE("check_generated rejects flat and broken graphs", "[sampling]") {
+  Graph flat;
+  flat.add_node("u", "uniform");
+  flat.add_node("o", "output_basecolor");
+  flat.connect("u", "output", "o", "input");
+  CHECK_THAT(check_generated(flat, 32), Catch::Contains("constant"));
+  CHECK(check_generated(mgtest::example("bricks"), 32).empty());
+  Graph broken;
+  broken.add_node("o", "output_basecolor");
+  CHECK_FALSE(check_generated(broken, 32).empty());
+}
+
+TEST_CASE("training writes a model, a log and a curve, and resumes", "[models]") {
+  const fs::path data = mgtest::temp_path("_train_data"), out = mgtest::temp_path("_train_model");
+  DatasetOptions d;
+  d.sources = {mgtest::source_path("examples/graphs")};
+  d.out = data.string();
+  d.variations = 4;
+  d.resolution = 32;
+  d.image_resolution = 16;
+  d.val_fraction = 0.3;
+  build_dataset(d);
+  TrainOptions o;
+  o.data = data.string();
+  o.out = out.string();
+  o.epochs = 1;
+  o.batch = 4;
+  o.config = small_config();
+  int calls = 0;
+  o.progress = [&](const TrainProgress& p) {
+    CHECK(std::isfinite(p.loss));
+    return ++calls < 3;  // stop early: the state must resume
+  };
+  TrainReport r = train(o);
+  CHECK(r.cancelled);
+  CHECK(fs::exists(out / "train_state"));
+  o.progress = nullptr;
+  o.resume = true;
+  r = train(o);
+  CHECK_FALSE(r.cancelled);
+  REQUIRE(r.parts.size() == 3);
+  for (const auto& p : r.parts) CHECK(p.best_val_loss > 0);
+  CHECK(fs::exists(out / "train_log.csv"));
+  CHECK(fs::exists(out / "loss.png"));
+  Model m = Model::load(out.string());
+  for (ModelPart p : {ModelPart::Nodes, ModelPart::Edges, ModelPart::Params}) CHECK(m.trained(p));
+  SampleOptions so;
+  so.count = 4;
+  for (const auto& s : sample_graphs(m, {}, so))
+    if (s.ok) CHECK_NOTHROW(validate(s.graph));
+  // The wrong encoder for the folder's model, and resuming nothing.
+  TrainOptions bad = o;
+  bad.resume = true;
+  bad.out = mgtest::temp_path("_train_none");
+  CHECK_THROWS_AS(train(bad), Error);
+  bad = o;
+  bad.data = mgtest::temp_path("_no_data");
+  CHECK_THROWS(train(bad));
+  fs::remove_all(data);
+  fs::remove_all(out);
+}
