@@ -1,26 +1,20 @@
 #!/usr/bin/env bash
-# The main job on the bundled defaults: set-up if needed, render every example material (maps +
-# co-located-light render) to out/ with a contact sheet of all of them, then fit the wood graph to
-# a target image of a darker wood (examples/images/wood_target.png) by gradient descent, and build
-# a small dataset of rendered variations of the project's base graphs (with its statistics).
+# The main job on the bundled defaults: set-up if needed, then generate material graphs for a
+# bundled photo-like prompt (examples/prompts/bricks_photo.png) with the model built into the
+# library: every graph with its maps and render, ranked by distance to the prompt, and a contact
+# sheet with the prompt beside the ranked results; then fit the best graph's parameters to the
+# prompt by gradient descent (the seed's generate -> rank -> optimise loop).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR="${MATGRAPH_BUILD_DIR:-build}"
-RES="${MATGRAPH_DEMO_RES:-512}"
+RES="${MATGRAPH_DEMO_RES:-256}"
+PROMPT="${MATGRAPH_DEMO_PROMPT:-examples/prompts/bricks_photo.png}"
 bash scripts/setup.sh
-mkdir -p out
-for graph in examples/graphs/*.json; do
-  name=$(basename "$graph" .json)
-  "$BUILD_DIR/bin/matgraph" render "$graph" -o "out/$name" --res "$RES"
-done
-PYTHONPATH="$PWD/$BUILD_DIR/python" /usr/bin/python3 scripts/contact_sheet.py out out/contact_sheet.png
-"$BUILD_DIR/bin/matgraph" --threads 1 optimize examples/graphs/wood.json --target examples/images/wood_target.png \
-  -o out/fit_wood --steps "${MATGRAPH_DEMO_STEPS:-300}" --res 256 --save-res "$RES"
-"$BUILD_DIR/bin/matgraph" dataset build --sources libmatgraph/data/base_graphs --out out/dataset \
-  --variations "${MATGRAPH_DEMO_VARIATIONS:-6}" --res 64 --image-res 64
-"$BUILD_DIR/bin/matgraph" dataset stats out/dataset
+rm -rf out/generate out/fit_best
+"$BUILD_DIR/bin/matgraph" generate --image "$PROMPT" -n "${MATGRAPH_DEMO_COUNT:-12}" --res "$RES" --seed 0 -o out/generate
+"$BUILD_DIR/bin/matgraph" --threads 1 optimize out/generate/01/graph.json --target "$PROMPT" \
+  -o out/fit_best --steps "${MATGRAPH_DEMO_STEPS:-200}" --res "$RES"
 echo
-echo "demo: every material is in out/<name>/ (basecolor, normal, roughness, metallic, height, render .png)"
-echo "demo: all renders side by side: out/contact_sheet.png"
-echo "demo: wood fitted to examples/images/wood_target.png: out/fit_wood/ (comparison.png, loss.png, graph.json)"
-echo "demo: a dataset of variations of the base graphs: out/dataset/ (plots and contact sheet in out/dataset/stats/)"
+echo "demo: generated graphs for $PROMPT, closest first: out/generate/NN/ (graph.json, maps, render.png)"
+echo "demo: the prompt beside the ranked renders: out/generate/contact_sheet.png"
+echo "demo: the best graph fitted to the prompt: out/fit_best/ (comparison.png, loss.png, graph.json)"

@@ -38,6 +38,12 @@ add_test(NAME cli.dataset COMMAND ${CMAKE_COMMAND}
   -DCLI=$<TARGET_FILE:matgraph_cli> -DSOURCES=${PROJECT_SOURCE_DIR}/examples/graphs
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-dataset -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/dataset.cmake)
 
+# Training (the CI smoke test) and generation from the command line.
+add_test(NAME cli.train_generate COMMAND ${CMAKE_COMMAND}
+  -DCLI=$<TARGET_FILE:matgraph_cli> -DSOURCES=${PROJECT_SOURCE_DIR}/examples/graphs
+  -DPROMPT=${PROJECT_SOURCE_DIR}/examples/prompts/bricks_photo.png
+  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-train-generate -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/train_generate.cmake)
+
 # The C++ example fits a parameter back to its own render.
 add_test(NAME example.cpp COMMAND matgraph_example_cpp ${PROJECT_SOURCE_DIR}/examples/graphs/tiles.json)
 

@@ -1,18 +1,12 @@
 // matgraph: command-line front end of the library. Errors print one line and exit non-zero.
 #include <fmt/format.h>
 
-#include <malloc.h>
-
 #include <iostream>
 
 #include "cli/commands.hpp"
 #include "matgraph/core.hpp"
 
 int main(int argc, char** argv) {
-  // Training and sampling allocate many large, short-lived tensors: keep freed memory in the
-  // process instead of returning it to the system each time (a third less time in training).
-  mallopt(M_MMAP_THRESHOLD, 256 << 20);
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   CLI::App app{"matgraph: procedural material node graphs (import, validate, evaluate, render, optimize, datasets)"};
   app.set_version_flag("--version", std::string("matgraph ") + matgraph::version());
   app.require_subcommand(1);

@@ -772,6 +772,51 @@ static void test_optimize(const char* graph_path) {
   mg_graph_free(g);
 }
 
+static void test_generate(void) {
+  mg_model* model = NULL;
+  mg_graph* out[3] = {NULL, NULL, NULL};
+  double dist[3] = {0, 0, 0};
+  size_t n = 99, i;
+  float* prompt;
+  mg_generate_params gp = mg_generate_default_params();
+  char missing[600];
+
+  tmp_path(missing, "_no_model");
+  CHECK(mg_model_load(missing, &model) == MG_ERR_MODEL);
+  CHECK(model == NULL);
+  CHECK(strstr(mg_last_error(), "model") != NULL);
+  CHECK(mg_model_load(NULL, NULL) == MG_ERR_INVALID_ARGUMENT);
+  mg_model_free(NULL);
+  CHECK(gp.struct_version == MG_GENERATE_PARAMS_VERSION && gp.count == 30);
+  if (mg_model_load(NULL, &model) != MG_OK) {
+    printf("no default model in this build: %s\n", mg_last_error());
+    return;
+  }
+  gp.count = 2;
+  gp.resolution = 32;
+  gp.seed = 4;
+  prompt = (float*)malloc(sizeof(float) * 48 * 48 * 3);
+  for (i = 0; i < 48 * 48 * 3; ++i) prompt[i] = (float)((i * 7919u) % 1000u) / 1000.0f;
+  CHECK(mg_generate(model, prompt, 48, 48, 3, &gp, out, 3, &n, dist) == MG_OK);
+  CHECK(n == 2);
+  for (i = 0; i < n; ++i) {
+    CHECK(out[i] != NULL && mg_graph_validate(out[i]) == MG_OK);
+    CHECK(dist[i] >= 0.0);
+    mg_graph_free(out[i]);
+  }
+  CHECK(n < 2 || dist[0] <= dist[1]);
+  CHECK(mg_generate(model, NULL, 0, 0, 0, &gp, out, 1, &n, NULL) == MG_OK);
+  CHECK(n == 1);
+  if (n == 1) mg_graph_free(out[0]);
+  CHECK(mg_generate(model, prompt, 8, 8, 3, &gp, out, 3, &n, NULL) == MG_ERR_INVALID_ARGUMENT);
+  CHECK(n == 0);
+  gp.struct_version = 77;
+  CHECK(mg_generate(model, prompt, 48, 48, 3, &gp, out, 3, &n, NULL) == MG_ERR_INVALID_ARGUMENT);
+  CHECK(strstr(mg_last_error(), "struct_version") != NULL);
+  free(prompt);
+  mg_model_free(model);
+}
+
 int main(int argc, char** argv) {
   const char* graph_path = argc > 1 ? argv[1] : NULL;
   const char* dump_path = argc > 2 ? argv[2] : NULL;
@@ -803,6 +848,7 @@ int main(int argc, char** argv) {
   test_node_types();
   test_write_image();
   test_optimize(graph_path);
+  test_generate();
 
   if (own) remove(own_graph);
   printf("%d checks, %d failed\n", g_checks, g_failures);

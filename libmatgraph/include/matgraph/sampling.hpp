@@ -27,6 +27,11 @@ struct GraphPrefix {
   std::vector<int> params;                  ///< parameter tokens
 };
 
+/// Seconds spent in each stage (summed over worker threads), for profiling.
+struct SampleTimings {
+  double nodes = 0.0, edges = 0.0, prune = 0.0, params = 0.0;
+};
+
 /// Settings of sample_graphs().
 struct SampleOptions {
   int count = 30;
@@ -36,6 +41,8 @@ struct SampleOptions {
   int batch = 32;            ///< samples decoded together
   /// One prefix for every sample, or one per sample (count entries); empty: none.
   std::vector<GraphPrefix> prefixes;
+  /// When set, receives the time of each stage.
+  SampleTimings* timings = nullptr;
 };
 
 /// One sampled graph. `ok` false when sampling ran into a dead end (no valid token left); the

@@ -44,6 +44,7 @@ std::once_flag g_malloc_once;
 void set_num_threads(int n) {
   // Debian's torch starts with one intra-op thread whatever the machine: always set it explicitly.
   g_configured = true;
+  std::call_once(g_malloc_once, tune_malloc);  // (training measured a third faster with it)
   at::set_num_threads(n > 0 ? n : default_threads());
 }
 

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
+#include <mutex>
 #include <thread>
 
 #include "sampling/internal.hpp"
@@ -44,16 +46,31 @@ std::vector<SampledGraph> sample_graphs(const Model& m, const at::Tensor& condit
   const int chunk = std::max(1, std::min(o.batch, (o.count + workers_max - 1) / workers_max));
   std::vector<std::pair<int, int>> chunks;
   for (int start = 0; start < o.count; start += chunk) chunks.emplace_back(start, std::min(chunk, o.count - start));
+  std::mutex timing_mutex;
   auto run_chunk = [&](const std::pair<int, int>& ch) {
     const auto [start, n] = ch;
     Batch b;
     for (int i = 0; i < n; ++i) b.push_back(&drafts[static_cast<std::size_t>(start + i)]);
     at::Tensor c = !cond.defined() ? cond : cond.size(0) == 1 ? cond.expand({n, cond.size(1)}) : cond.narrow(0, start, n);
+    using Clock = std::chrono::steady_clock;
+    auto secs = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
+    const auto t0 = Clock::now();
     sample_nodes(m, c, b, o);
+    const auto t1 = Clock::now();
     sample_edges(m, c, b, o);
+    const auto t2 = Clock::now();
     for (Draft* d : b)
       if (!d->failed) prune(m, *d);
+    const auto t3 = Clock::now();
     sample_params(m, c, b, o);
+    const auto t4 = Clock::now();
+    if (o.timings) {
+      std::lock_guard<std::mutex> lock(timing_mutex);
+      o.timings->nodes += secs(t0, t1);
+      o.timings->edges += secs(t1, t2);
+      o.timings->prune += secs(t2, t3);
+      o.timings->params += secs(t3, t4);
+    }
   };
   const int workers = std::min<int>(workers_max, static_cast<int>(chunks.size()));
   const int old_threads = at::get_num_threads();

@@ -1,0 +1,123 @@
+"""Validity and quality of a generative model (docs/model-card.md records its output).
+
+Validity: unconditional samples and samples conditioned on validation renders, each checked with
+matgraph.check_generated (validates; finite maps that are not all constant).
+
+Quality, on validation renders (topologies never trained on), one prompt per validation base graph
+and variant. Every candidate is compared with the prompt by the squared distance between texture
+descriptors of 128 px renders (the dataset's stored condition vectors are exactly that):
+  - generated: the best of 5 generated graphs (conditioned on the prompt's stored 64 px image,
+    rendered at 128 px and encoded),
+  - random: the best of 5 random training samples,
+  - retrieval: the nearest training sample of all (nearest-neighbour retrieval).
+
+    PYTHONPATH=build/python /usr/bin/python3 scripts/evaluate_generation.py DATASET [--model DIR]
+        [--samples 200] [--prompts 40] [--out report.json]
+"""
+import argparse
+import json
+import random
+import time
+
+import torch
+
+import matgraph
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("dataset")
+    ap.add_argument("--model", default=None)
+    ap.add_argument("--samples", type=int, default=200)
+    ap.add_argument("--prompts", type=int, default=40)
+    ap.add_argument("--train-pool", type=int, default=0, help="training samples for retrieval (0: all)")
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--out", default=None)
+    a = ap.parse_args()
+    rng = random.Random(a.seed)
+    model = matgraph.Model.load(a.model) if a.model else matgraph.Model.default()
+    train = matgraph.Dataset(a.dataset, "train")
+    val = matgraph.Dataset(a.dataset, "val")
+    report = {"dataset": a.dataset, "model": a.model or "default"}
+
+    # Prompts: one validation sample per (base graph, variant), at most --prompts of them.
+    seen, prompts = set(), []
+    order = list(range(len(val)))
+    rng.shuffle(order)
+    for i in order:
+        s = val[i]
+        key = (s["base_id"], s["variant"])
+        if key in seen:
+            continue
+        seen.add(key)
+        prompts.append(s)
+        if len(prompts) >= a.prompts:
+            break
+
+    # Validity.
+    t0 = time.time()
+    graphs, errors = matgraph.sample(n=a.samples, model=model, seed=a.seed + 1)
+    ok_u = sum(1 for g in graphs if g is not None and matgraph.check_generated(g, 64) == "")
+    t_u = time.time() - t0
+    reasons = [e for e in errors if e] + [matgraph.check_generated(g, 64) for g in graphs if g is not None]
+    conds = matgraph.encode(torch.stack([prompts[i % len(prompts)]["image"] for i in range(a.samples)]))
+    t0 = time.time()
+    ok_c = 0
+    for i in range(0, a.samples, 32):
+        gs, es = matgraph.sample(conds[i:i + 32], n=min(32, a.samples - i), model=model, seed=a.seed + 2 + i)
+        ok_c += sum(1 for g in gs if g is not None and matgraph.check_generated(g, 64) == "")
+        reasons += [e for e in es if e]
+    t_c = time.time() - t0
+    report["validity"] = {
+        "unconditional": {"samples": a.samples, "valid": ok_u, "share": ok_u / a.samples, "seconds": t_u},
+        "image": {"samples": a.samples, "valid": ok_c, "share": ok_c / a.samples, "seconds": t_c},
+        "reasons": sorted({r for r in reasons if r})[:20],
+    }
+    print(json.dumps(report["validity"], indent=1))
+
+    # Quality.
+    pool = list(range(len(train)))
+    if a.train_pool and a.train_pool < len(pool):
+        pool = sorted(rng.sample(pool, a.train_pool))
+    t0 = time.time()
+    train_desc = train.conditions()[torch.tensor(pool)]
+    t_pool = time.time() - t0
+    rows = []
+    t0 = time.time()
+    for p in prompts:
+        q = p["condition"].unsqueeze(0)  # the prompt's 128 px render, encoded
+        d_all = ((train_desc - q) ** 2).sum(1)
+        rand = torch.tensor(rng.sample(range(len(pool)), 5))
+        info = matgraph.generate_materials(p["image"], n=5, model=model, resolution=128, seed=a.seed, attempts=15)
+        gen = [((matgraph.encode(m["render"]) - q) ** 2).sum().item() for m in info["materials"]]
+        rows.append({
+            "prompt": p["id"],
+            "generated_best_of_5": min(gen) if gen else None,
+            "random_best_of_5": d_all[rand].min().item(),
+            "retrieval_nearest": d_all.min().item(),
+        })
+    t_gen = time.time() - t0
+    valid_rows = [r for r in rows if r["generated_best_of_5"] is not None]
+    mean = lambda k: sum(r[k] for r in valid_rows) / max(1, len(valid_rows))  # noqa: E731
+    report["quality"] = {
+        "prompts": len(rows),
+        "pool": len(pool),
+        "pool_read_seconds": t_pool,
+        "generate_seconds": t_gen,
+        "mean_generated_best_of_5": mean("generated_best_of_5"),
+        "mean_random_best_of_5": mean("random_best_of_5"),
+        "mean_retrieval_nearest": mean("retrieval_nearest"),
+        "generated_beats_random": sum(r["generated_best_of_5"] < r["random_best_of_5"] for r in valid_rows) / max(1, len(valid_rows)),
+        "generated_beats_retrieval": sum(r["generated_best_of_5"] < r["retrieval_nearest"] for r in valid_rows) / max(1, len(valid_rows)),
+        "rows": rows,
+    }
+    q = dict(report["quality"])
+    q.pop("rows")
+    print(json.dumps(q, indent=1))
+    if a.out:
+        with open(a.out, "w") as f:
+            json.dump(report, f, indent=1)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,82 @@
+"""Training, sampling and generation from Python."""
+import json
+import pathlib
+
+import pytest
+import torch
+
+import matgraph
+
+from conftest import EXAMPLE_GRAPHS
+
+REPO = pathlib.Path(__file__).resolve().parents[2]
+PROMPT = REPO / "examples" / "prompts" / "bricks_photo.png"
+
+
+@pytest.fixture(scope="module")
+def trained(tmp_path_factory):
+    root = tmp_path_factory.mktemp("models")
+    data = root / "data"
+    matgraph.build_dataset([p.parent for p in EXAMPLE_GRAPHS[:1]], data, variations=6, res=32, image_res=16, jobs=2, seed=2)
+    seen = []
+    report = matgraph.train(data, root / "model", epochs=1, batch=8, progress=lambda p: seen.append(p) or True)
+    return root / "model", report, seen
+
+
+def test_train_report_and_files(trained):
+    model, report, seen = trained
+    assert [p["part"] for p in report["parts"]] == ["nodes", "edges", "params"]
+    assert all(p["best_val_loss"] > 0 and p["steps"] > 0 for p in report["parts"])
+    assert seen and {"part", "loss", "eta_s"} <= set(seen[-1])
+    for f in ("config.json", "weights.safetensors", "train_log.csv", "loss.png"):
+        assert (model / f).exists(), f
+    cfg = json.loads((model / "config.json").read_text())
+    assert cfg["format"] == "matgraph.model" and cfg["version"] == 1 and cfg["encoder"]["name"] == "texture"
+    m = matgraph.Model.load(model)
+    assert m.trained("nodes") and m.trained("edges") and m.trained("params")
+    assert m.condition_dim == 300 and m.num_parameters("params") > 0
+
+
+def test_generate_returns_valid_ranked_graphs(trained):
+    model, _, _ = trained
+    graphs = matgraph.generate(PROMPT, n=3, model=model, resolution=32, attempts=30, seed=1)
+    assert len(graphs) == 3
+    for g in graphs:
+        assert isinstance(g, matgraph.Graph)
+        g.validate()
+        assert matgraph.check_generated(g, 32) == ""
+    info = matgraph.generate_materials(torch.rand(3, 64, 64), n=2, model=model, resolution=32, attempts=30)
+    d = [m["distance"] for m in info["materials"]]
+    assert d == sorted(d) and all(x >= 0 for x in d)
+    assert info["materials"][0]["render"].shape == (3, 32, 32)
+    assert info["sampled"] >= 2
+
+
+def test_sample_is_deterministic(trained):
+    model, _, _ = trained
+    m = matgraph.Model.load(model)
+    a, ea = matgraph.sample(n=4, model=m, seed=3)
+    b, eb = matgraph.sample(n=4, model=m, seed=3, batch=1)
+    assert len(a) == len(ea) == 4
+    assert [g.to_json() if g else None for g in a] == [g.to_json() if g else None for g in b]
+    cond = matgraph.encode(str(PROMPT))[0]
+    c, _ = matgraph.sample(cond, n=2, model=m)
+    assert len(c) == 2
+
+
+def test_bad_input(tmp_path, trained):
+    with pytest.raises(matgraph.ModelError):
+        matgraph.Model.load(tmp_path / "none")
+    with pytest.raises(matgraph.ModelError):
+        matgraph.sample(torch.zeros(5), n=1, model=trained[0])
+    with pytest.raises(TypeError):
+        matgraph.generate(n=1, model=42)
+    with pytest.raises(matgraph.Error):
+        matgraph.train(tmp_path / "none", tmp_path / "m")
+
+
+def test_default_model():
+    m = matgraph.Model.default()
+    assert m.trained("params")
+    graphs = matgraph.generate(PROMPT, n=1, resolution=32)
+    assert len(graphs) == 1
