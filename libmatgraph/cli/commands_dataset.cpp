@@ -4,11 +4,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -18,6 +16,7 @@
 #include <thread>
 
 #include "cli/commands.hpp"
+#include "cli/progress.hpp"
 #include "matgraph/dataset.hpp"
 #include "matgraph/encode.hpp"
 #include "matgraph/io.hpp"
@@ -30,49 +29,30 @@ namespace {
 namespace fs = std::filesystem;
 using json = nlohmann::ordered_json;
 
-std::atomic<bool> g_interrupted{false};
-extern "C" void on_sigint(int) { g_interrupted = true; }
-
-std::string hms(double s) {
-  if (!(s >= 0) || s > 1e7) return "?";
-  const long t = static_cast<long>(s + 0.5);
-  return t >= 3600 ? fmt::format("{}h{:02d}m", t / 3600, (t % 3600) / 60) : fmt::format("{}m{:02d}s", t / 60, t % 60);
-}
-
+// The build's progress line (shared drawing and Ctrl-C flag: cli/progress.hpp).
 class BuildBar {
  public:
-  explicit BuildBar(bool quiet) : quiet_(quiet), tty_(isatty(fileno(stderr)) != 0) {}
+  explicit BuildBar(bool quiet) : line_(quiet) {}
   bool operator()(const DatasetProgress& p) {
     if (g_interrupted) return false;
-    if (quiet_) return true;
-    const auto now = std::chrono::steady_clock::now();
     if (first_) {
       start_done_ = p.variations_done;
       first_ = false;
     }
-    const bool last = p.units_done == p.units_total;
-    if (!last && now - shown_ < std::chrono::milliseconds(tty_ ? 250 : 10000)) return true;
-    shown_ = now;
     const double frac = p.variations_total ? static_cast<double>(p.variations_done) / static_cast<double>(p.variations_total) : 1.0;
     const double rate = p.elapsed_s > 0 ? static_cast<double>(p.variations_done - start_done_) / p.elapsed_s : 0.0;
     const double eta = rate > 0 ? static_cast<double>(p.variations_total - p.variations_done) / rate : -1.0;
-    const int width = 24, filled = static_cast<int>(width * std::clamp(frac, 0.0, 1.0));
-    std::fprintf(stderr, "%sdataset [%s] %3.0f%%  units %lld/%lld  samples %lld  %.1f renders/s  elapsed %s  ETA %s%s",
-                 tty_ ? "\r" : "", (std::string(filled, '#') + std::string(width - filled, '-')).c_str(), 100.0 * frac,
-                 static_cast<long long>(p.units_done), static_cast<long long>(p.units_total), static_cast<long long>(p.samples),
-                 rate, hms(p.elapsed_s).c_str(), eta < 0 ? "?" : hms(eta).c_str(), tty_ ? "   " : "\n");
-    std::fflush(stderr);
-    drawn_ = true;
+    line_.show(fmt::format("dataset {} {:3.0f}%  units {}/{}  samples {}  {:.1f} renders/s  elapsed {}  ETA {}", bar(frac), 100.0 * frac,
+                           p.units_done, p.units_total, p.samples, rate, hms(p.elapsed_s), eta < 0 ? "?" : hms(eta)),
+               p.units_done == p.units_total);
     return true;
   }
-  void finish() {
-    if (drawn_ && tty_) std::fprintf(stderr, "\n");
-  }
+  void finish() { line_.finish(); }
 
  private:
-  bool quiet_, tty_, drawn_ = false, first_ = true;
+  ProgressLine line_;
+  bool first_ = true;
   std::int64_t start_done_ = 0;
-  std::chrono::steady_clock::time_point shown_{};
 };
 
 void print_counts(const DatasetCounts& c) {
@@ -136,16 +116,14 @@ void add_build(CLI::App& parent) {
     d.lenient_sbs = !o->strict;
     BuildBar bar(o->quiet);
     d.progress = [&bar](const DatasetProgress& p) { return bar(p); };
-    auto old = std::signal(SIGINT, on_sigint);
+    install_interrupt_handler();
     DatasetCounts c;
     try {
       c = build_dataset(d);
     } catch (...) {
-      std::signal(SIGINT, old);
       bar.finish();
       throw;
     }
-    std::signal(SIGINT, old);
     bar.finish();
     for (const auto& p : c.problems) std::cerr << "  skipped " << p.path << ": " << p.message << "\n";
     if (!c.complete) {

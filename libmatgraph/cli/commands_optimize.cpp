@@ -4,7 +4,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +11,7 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "cli/progress.hpp"
 #include "matgraph/io.hpp"
 #include "matgraph/optim.hpp"
 
@@ -19,32 +19,22 @@ namespace matgraph::cli {
 
 namespace {
 
-// A one-line progress bar on stderr: redrawn in place on a terminal, every 10 % otherwise.
+// The optimisation's progress line (shared drawing: cli/progress.hpp).
 class ProgressBar {
  public:
-  explicit ProgressBar(bool quiet) : quiet_(quiet), tty_(isatty(fileno(stderr)) != 0) {}
+  explicit ProgressBar(bool quiet) : line_(quiet) {}
   bool operator()(const OptimizeProgress& p) {
-    if (quiet_) return true;
-    const int decile = p.steps ? p.step * 10 / p.steps : 10;
-    if (!tty_ && decile == last_decile_ && p.step != p.steps) return true;
-    last_decile_ = decile;
-    const int width = 24, filled = p.steps ? width * p.step / p.steps : width;
     const double rate = p.elapsed_s > 0 ? p.step / p.elapsed_s : 0.0;
     const double eta = rate > 0 ? (p.steps - p.step) / rate : 0.0;
-    std::string bar = std::string(filled, '#') + std::string(width - filled, '-');
-    std::fprintf(stderr, "%soptimize [%s] %d/%d  loss %.5g  best %.5g  %.1f steps/s  ETA %.0f s%s", tty_ ? "\r" : "",
-                 bar.c_str(), p.step, p.steps, p.loss, p.best_loss, rate, eta, tty_ ? "   " : "\n");
-    std::fflush(stderr);
-    drawn_ = true;
+    line_.show(fmt::format("optimize {} {}/{}  loss {:.5g}  best {:.5g}  {:.1f} steps/s  ETA {}", bar(p.steps ? double(p.step) / p.steps : 1.0),
+                           p.step, p.steps, p.loss, p.best_loss, rate, hms(eta)),
+               p.step == p.steps || p.step == 1);
     return true;
   }
-  void finish() {
-    if (drawn_ && tty_) std::fprintf(stderr, "\n");
-  }
+  void finish() { line_.finish(); }
 
  private:
-  bool quiet_, tty_, drawn_ = false;
-  int last_decile_ = -1;
+  ProgressLine line_;
 };
 
 }  // namespace

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Trains the built-in model from scratch on this machine (docs/model-card.md records the run):
+# builds the dataset from the research corpus, the base graphs and the example graphs (resumable),
+# then trains the node, edge and parameter models, and installs the result as the default model
+# (rebuild afterwards to embed it: ninja -C build).
+#   bash scripts/train_default.sh [DATASET_DIR] [MODEL_DIR]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BUILD_DIR="${MATGRAPH_BUILD_DIR:-build}"
+DS="${1:-data/ds_default}"
+MODEL="${2:-data/model_default}"
+CORPUS="${MATGRAPH_CORPUS:-../shared/corpus/sbs}"
+MG="$BUILD_DIR/bin/matgraph"
+if [ ! -d "$CORPUS" ]; then
+  echo "train_default: the corpus ($CORPUS) is missing; set MATGRAPH_CORPUS" >&2
+  exit 2
+fi
+"$MG" dataset build --sources "$CORPUS" libmatgraph/data/base_graphs examples/graphs --out "$DS" \
+  --variations 400 --res 128 --jobs 2
+# Validation is on topologies never trained on; its loss is lowest after about one epoch of the
+# node model and two of the edge model, so longer runs only keep that checkpoint.
+"$MG" train --data "$DS" --out "$MODEL" --model nodes --epochs 6 --batch 64 --validations 4
+"$MG" train --data "$DS" --out "$MODEL" --model edges --epochs 2 --batch 64 --validations 4
+# The parameter model is the expensive one (about 8 s per step here): a 10,000-sample subset.
+"$MG" train --data "$DS" --out "$MODEL" --model params --epochs 1 --batch 64 --validations 4 --max-samples 10000
+mkdir -p libmatgraph/data/models/default
+cp "$MODEL/config.json" "$MODEL/weights.safetensors" libmatgraph/data/models/default/
+echo "train_default: installed $MODEL as libmatgraph/data/models/default (rebuild to embed it)"
