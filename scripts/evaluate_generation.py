@@ -88,7 +88,8 @@ def main() -> None:
         q = p["condition"].unsqueeze(0)  # the prompt's 128 px render, encoded
         d_all = ((train_desc - q) ** 2).sum(1)
         rand = torch.tensor(rng.sample(range(len(pool)), 5))
-        info = matgraph.generate_materials(p["image"], n=5, model=model, resolution=128, seed=a.seed, attempts=15)
+        info = matgraph.generate_materials(p["image"], n=5, candidates=5, model=model, resolution=128, seed=a.seed,
+                                           attempts=15)
         gen = [((matgraph.encode(m["render"]) - q) ** 2).sum().item() for m in info["materials"]]
         rows.append({
             "prompt": p["id"],

@@ -338,7 +338,9 @@ MG_API void mg_model_free(mg_model* model);
 typedef struct mg_generate_params {
   uint32_t struct_version; /**< MG_GENERATE_PARAMS_VERSION */
   int32_t count;           /**< valid graphs wanted (default 30) */
-  int32_t max_attempts;    /**< graphs sampled at most; 0 means 3 x count (default 0) */
+  int32_t candidates;      /**< usable graphs ranked to pick the `count` closest; 0 means 2 x count
+                                with a prompt, count without (default 0) */
+  int32_t max_attempts;    /**< graphs sampled at most; 0 means 3 x candidates (default 0) */
   int64_t seed;            /**< same seed, same graphs (default 0) */
   double top_p;            /**< nucleus sampling threshold in (0, 1] (default 0.9) */
   int32_t batch;           /**< graphs decoded together (default 32) */

@@ -597,6 +597,7 @@ MG_API mg_generate_params mg_generate_default_params(void) {
   mg_generate_params p{};
   p.struct_version = MG_GENERATE_PARAMS_VERSION;
   p.count = 30;
+  p.candidates = 0;
   p.max_attempts = 0;
   p.seed = 0;
   p.top_p = 0.9;
@@ -620,7 +621,7 @@ MG_API mg_status mg_generate(const mg_model* model, const float* prompt_hwc, int
         if (params->struct_version != MG_GENERATE_PARAMS_VERSION)
           fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: unknown mg_generate_params struct_version {} (this library knows {})", fn,
                                                     params->struct_version, MG_GENERATE_PARAMS_VERSION));
-        if (params->count < 1 || params->batch < 1 || params->max_attempts < 0 || params->threads < 0)
+        if (params->count < 1 || params->batch < 1 || params->max_attempts < 0 || params->candidates < 0 || params->threads < 0)
           fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: count and batch must be positive, max_attempts and threads not negative", fn));
         if (!(params->top_p > 0.0 && params->top_p <= 1.0)) fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: top_p must be in (0, 1]", fn));
         if (params->resolution < 16 || params->resolution > 4096 || (params->resolution & (params->resolution - 1)))
@@ -637,6 +638,7 @@ MG_API mg_status mg_generate(const mg_model* model, const float* prompt_hwc, int
         matgraph::GenerateOptions o;
         o.count = params->count;
         o.max_attempts = params->max_attempts;
+        o.candidates = params->candidates;
         o.seed = static_cast<std::uint64_t>(params->seed);
         o.top_p = params->top_p;
         o.batch = params->batch;

@@ -162,7 +162,7 @@ void bind_models(py::module_& m) {
       "a graph is None where sampling hit a dead end, and errors[i] says why. No evaluation or ranking.");
 
   auto gen = [](py::object image, int n, py::object model, std::uint64_t seed, int resolution, double top_p, int attempts,
-                int batch) {
+                int batch, int candidates) {
     std::unique_ptr<Model> own;
     const Model& mm = model_arg(model, own);
     at::Tensor img;
@@ -177,26 +177,30 @@ void bind_models(py::module_& m) {
     o.rank_resolution = std::min(resolution, 128);
     o.top_p = top_p;
     o.max_attempts = attempts;
+    o.candidates = candidates;
     o.batch = batch;
     py::gil_scoped_release nogil;
     return matgraph::generate(mm, img, o);
   };
   m.def(
       "generate",
-      [gen](py::object image, int n, py::object model, std::uint64_t seed, int resolution, double top_p, int attempts, int batch) {
-        matgraph::GenerateResult r = gen(image, n, model, seed, resolution, top_p, attempts, batch);
+      [gen](py::object image, int n, py::object model, std::uint64_t seed, int resolution, double top_p, int attempts, int batch,
+            int candidates) {
+        matgraph::GenerateResult r = gen(image, n, model, seed, resolution, top_p, attempts, batch, candidates);
         py::list out;
         for (auto& g : r.materials) out.append(py::cast(std::move(g.graph)));
         return out;
       },
       py::arg("image") = py::none(), py::kw_only(), py::arg("n") = 30, py::arg("model") = py::none(), py::arg("seed") = 0,
-      py::arg("resolution") = 256, py::arg("top_p") = 0.9, py::arg("attempts") = 0, py::arg("batch") = 32,
+      py::arg("resolution") = 256, py::arg("top_p") = 0.9, py::arg("attempts") = 0, py::arg("batch") = 32, py::arg("candidates") = 0,
       "Generates n valid material graphs for an image prompt (path or 3 x H x W tensor in [0, 1]; None:\n"
-      "unconditional), closest to the prompt first. model: None (the default), a folder or a matgraph.Model.");
+      "unconditional), closest to the prompt first: the n closest of `candidates` usable ones (0: 2 n with\n"
+      "a prompt, n without). model: None (the default), a folder or a matgraph.Model.");
   m.def(
       "generate_materials",
-      [gen](py::object image, int n, py::object model, std::uint64_t seed, int resolution, double top_p, int attempts, int batch) {
-        matgraph::GenerateResult r = gen(image, n, model, seed, resolution, top_p, attempts, batch);
+      [gen](py::object image, int n, py::object model, std::uint64_t seed, int resolution, double top_p, int attempts, int batch,
+            int candidates) {
+        matgraph::GenerateResult r = gen(image, n, model, seed, resolution, top_p, attempts, batch, candidates);
         py::list mats;
         for (auto& g : r.materials) {
           py::dict d;
@@ -211,13 +215,14 @@ void bind_models(py::module_& m) {
         d["materials"] = mats;
         d["sampled"] = r.sampled;
         d["invalid"] = r.invalid;
+        d["candidates"] = r.candidates;
         d["invalid_reasons"] = r.invalid_reasons;
         d["sample_seconds"] = r.sample_seconds;
         d["evaluate_seconds"] = r.evaluate_seconds;
         return d;
       },
       py::arg("image") = py::none(), py::kw_only(), py::arg("n") = 30, py::arg("model") = py::none(), py::arg("seed") = 0,
-      py::arg("resolution") = 256, py::arg("top_p") = 0.9, py::arg("attempts") = 0, py::arg("batch") = 32,
+      py::arg("resolution") = 256, py::arg("top_p") = 0.9, py::arg("attempts") = 0, py::arg("batch") = 32, py::arg("candidates") = 0,
       "Like generate, with every material's maps, render and descriptor distance, and the sampling counts.");
   m.def("check_generated", [](const matgraph::Graph& g, int res) { py::gil_scoped_release nogil; return matgraph::check_generated(g, res); },
         py::arg("graph"), py::arg("resolution") = 128,

@@ -20,7 +20,7 @@ using json = nlohmann::ordered_json;
 
 struct GenerateArgs {
   std::string image, model, out;
-  int n = 30, res = 256, attempts = 0, batch = 32;
+  int n = 30, res = 256, attempts = 0, batch = 32, candidates = 0;
   std::uint64_t seed = 0;
   double top_p = 0.9;
   bool quiet = false;
@@ -37,7 +37,9 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("--seed", a->seed, "Random seed (same seed, same graphs)")->capture_default_str();
   cmd->add_option("--res", a->res, "Resolution of the maps and renders")->check(CLI::IsMember({16, 32, 64, 128, 256, 512, 1024, 2048}))->capture_default_str();
   cmd->add_option("--top-p", a->top_p, "Nucleus sampling threshold")->check(CLI::Range(0.01, 1.0))->capture_default_str();
-  cmd->add_option("--attempts", a->attempts, "Graphs sampled at most to find N valid ones (default 3 N)")->check(CLI::Range(0, 100000));
+  cmd->add_option("--candidates", a->candidates, "Usable graphs ranked to pick the N closest (default 2 N with --image, else N)")
+      ->check(CLI::Range(0, 100000));
+  cmd->add_option("--attempts", a->attempts, "Graphs sampled at most (default 3 x candidates)")->check(CLI::Range(0, 100000));
   cmd->add_option("--batch", a->batch, "Graphs sampled together")->check(CLI::Range(1, 1024))->capture_default_str();
   cmd->add_option("-o,--out", a->out, "Output folder")->required();
   cmd->add_flag("-q,--quiet", a->quiet, "No progress line");
@@ -56,11 +58,13 @@ void add_generate_command(CLI::App& app) {
     o.rank_resolution = std::min(a->res, 128);
     o.top_p = a->top_p;
     o.max_attempts = a->attempts;
+    o.candidates = a->candidates;
     o.batch = a->batch;
-    const int total = o.max_attempts > 0 ? o.max_attempts : 3 * o.count;
-    o.progress = [line, a, total](int valid, int sampled) {
-      line->show(fmt::format("generate {} {}/{} valid, {} sampled (at most {})", bar(static_cast<double>(valid) / a->n), valid, a->n, sampled,
-                             total),
+    const int wanted = std::max(o.count, o.candidates > 0 ? o.candidates : (prompt.defined() ? 2 * o.count : o.count));
+    const int total = o.max_attempts > 0 ? o.max_attempts : 3 * wanted;
+    o.progress = [line, wanted, total](int valid, int sampled) {
+      line->show(fmt::format("generate {} {}/{} usable, {} sampled (at most {})", bar(static_cast<double>(valid) / wanted), valid, wanted,
+                             sampled, total),
                  true);
       return !g_interrupted.load();
     };
@@ -73,6 +77,7 @@ void add_generate_command(CLI::App& app) {
     summary["seed"] = a->seed;
     summary["sampled"] = r.sampled;
     summary["invalid"] = r.invalid;
+    summary["candidates"] = r.candidates;
     summary["sample_seconds"] = r.sample_seconds;
     summary["evaluate_seconds"] = r.evaluate_seconds;
     std::vector<at::Tensor> tiles;
@@ -97,9 +102,10 @@ void add_generate_command(CLI::App& app) {
     if (!tiles.empty())
       write_image((fs::path(a->out) / "contact_sheet.png").string(),
                   contact_sheet(tiles, std::min<int>(6, static_cast<int>(tiles.size())), 4, labels));
-    std::cout << fmt::format("{} materials in {} ({} sampled, {} invalid: {:.0f}% valid); sampling {:.2f} s ({:.3f} s per graph), "
-                             "evaluation and ranking {:.2f} s\ncontact sheet: {}\n",
-                             r.materials.size(), a->out, r.sampled, r.invalid, r.sampled ? 100.0 * (r.sampled - r.invalid) / r.sampled : 0.0,
+    std::cout << fmt::format("{} materials in {} (the closest of {} usable; {} sampled, {} invalid: {:.0f}% valid); sampling {:.2f} s "
+                             "({:.3f} s per graph), evaluation and ranking {:.2f} s\ncontact sheet: {}\n",
+                             r.materials.size(), a->out, r.candidates, r.sampled, r.invalid,
+                             r.sampled ? 100.0 * (r.sampled - r.invalid) / r.sampled : 0.0,
                              r.sample_seconds, r.sampled ? r.sample_seconds / r.sampled : 0.0, r.evaluate_seconds,
                              (fs::path(a->out) / "contact_sheet.png").string());
     if (static_cast<int>(r.materials.size()) < a->n)

@@ -68,14 +68,17 @@ MATGRAPH_API std::string check_generated(const Graph& g, int resolution = 128, M
 
 /// Settings of generate().
 struct GenerateOptions {
-  int count = 30;               ///< materials returned (valid ones; more are sampled to replace invalid)
-  int max_attempts = 0;         ///< graphs sampled at most (0: 3 x count)
+  int count = 30;               ///< materials returned
+  /// Usable graphs ranked to choose the `count` closest from (0: 2 x count with a prompt, count
+  /// without one). More candidates, closer results, more time.
+  int candidates = 0;
+  int max_attempts = 0;         ///< graphs sampled at most (0: 3 x candidates)
   std::uint64_t seed = 0;
   double top_p = 0.9;
   int batch = 32;
-  int resolution = 256;         ///< of the maps and renders
-  int rank_resolution = 128;    ///< of the renders compared with the prompt
-  /// Called after each sampled batch with (valid so far, sampled so far); false stops early.
+  int resolution = 256;         ///< of the returned maps and renders
+  int rank_resolution = 128;    ///< of the check and of the renders compared with the prompt
+  /// Called after each sampled batch with (usable so far, sampled so far); false stops early.
   std::function<bool(int valid, int sampled)> progress;
 };
 
@@ -90,7 +93,7 @@ struct GeneratedMaterial {
 
 struct GenerateResult {
   std::vector<GeneratedMaterial> materials;  ///< closest to the prompt first (sampling order without one)
-  int sampled = 0, invalid = 0;
+  int sampled = 0, invalid = 0, candidates = 0;  ///< candidates: usable graphs ranked
   std::vector<std::string> invalid_reasons;  ///< one per invalid sample
   double sample_seconds = 0.0, evaluate_seconds = 0.0;
 };

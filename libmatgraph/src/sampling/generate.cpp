@@ -1,4 +1,5 @@
-// generate: sample graphs for a prompt, keep the usable ones, evaluate, render, rank.
+// generate: sample graphs for a prompt, keep the usable ones, rank them by descriptor distance at
+// the ranking resolution, then evaluate and render the closest at the output resolution.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -13,7 +14,9 @@ namespace matgraph {
 
 GenerateResult generate(const Model& m, const at::Tensor& image, const GenerateOptions& o) {
   using Clock = std::chrono::steady_clock;
+  auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
   if (o.count < 1) throw Error("generate: count must be positive");
+  if (o.candidates < 0 || o.max_attempts < 0) throw Error("generate: candidates and max_attempts must not be negative");
   if (o.resolution < 16 || o.rank_resolution < 16) throw Error("generate: resolutions must be at least 16");
   const auto encoder = make_encoder(m.encoder());
   if (encoder->dim() != m.condition_dim())
@@ -24,47 +27,57 @@ GenerateResult generate(const Model& m, const at::Tensor& image, const GenerateO
       throw EvalError(fmt::format("generate: the prompt must be a 3 x H x W image of at least 16 px, got {}", fmt::join(image.sizes(), "x")));
     prompt = encoder->encode(image.to(at::kFloat).narrow(0, 0, 3).unsqueeze(0));  // 1 x dim
   }
-  const int attempts = o.max_attempts > 0 ? o.max_attempts : 3 * o.count;
+  const int wanted = std::max(o.count, o.candidates > 0 ? o.candidates : (prompt.defined() ? 2 * o.count : o.count));
+  const int attempts = o.max_attempts > 0 ? o.max_attempts : 3 * wanted;
   GenerateResult res;
-  for (int round = 0; res.sampled < attempts && static_cast<int>(res.materials.size()) < o.count; ++round) {
+  std::vector<GeneratedMaterial> pool;
+  for (int round = 0; res.sampled < attempts && static_cast<int>(pool.size()) < wanted; ++round) {
     SampleOptions so;
     so.count = std::min(o.batch, attempts - res.sampled);
     so.batch = o.batch;
     so.top_p = o.top_p;
     so.seed = o.seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(round);
-    const auto t0 = Clock::now();
+    auto t0 = Clock::now();
     auto samples = sample_graphs(m, prompt, so);
-    res.sample_seconds += std::chrono::duration<double>(Clock::now() - t0).count();
-    const auto t1 = Clock::now();
+    res.sample_seconds += since(t0);
+    t0 = Clock::now();
     for (std::size_t i = 0; i < samples.size(); ++i) {
       const std::int64_t index = res.sampled + static_cast<std::int64_t>(i);
       SampledGraph& s = samples[i];
-      std::string why = s.ok ? std::string() : s.error;
       GeneratedMaterial g;
-      if (why.empty()) why = check_generated(s.graph, o.resolution, &g.maps);
+      std::string why = s.ok ? std::string() : s.error;
+      if (why.empty()) why = check_generated(s.graph, o.rank_resolution, &g.maps);
       if (!why.empty()) {
         ++res.invalid;
         res.invalid_reasons.push_back(fmt::format("sample {}: {}", index, why));
         continue;
       }
-      if (static_cast<int>(res.materials.size()) >= o.count) continue;
+      if (static_cast<int>(pool.size()) >= wanted) continue;
       g.graph = std::move(s.graph);
       g.graph.name = fmt::format("generated_{}", index);
       g.sample = index;
-      g.render = render(g.maps)[0];
-      if (prompt.defined()) {
-        at::Tensor r = o.rank_resolution == o.resolution ? g.render : resize_image(g.render, o.rank_resolution);
-        g.distance = descriptor_distances(prompt, encoder->encode(r.unsqueeze(0))).item<double>();
-      }
-      res.materials.push_back(std::move(g));
+      if (prompt.defined()) g.distance = descriptor_distances(prompt, encoder->encode(render(g.maps))).item<double>();
+      pool.push_back(std::move(g));
     }
     res.sampled += static_cast<int>(samples.size());
-    res.evaluate_seconds += std::chrono::duration<double>(Clock::now() - t1).count();
-    if (o.progress && !o.progress(static_cast<int>(res.materials.size()), res.sampled)) break;
+    res.evaluate_seconds += since(t0);
+    if (o.progress && !o.progress(static_cast<int>(pool.size()), res.sampled)) break;
   }
+  res.candidates = static_cast<int>(pool.size());
   if (prompt.defined())
-    std::stable_sort(res.materials.begin(), res.materials.end(),
-                     [](const GeneratedMaterial& a, const GeneratedMaterial& b) { return a.distance < b.distance; });
+    std::stable_sort(pool.begin(), pool.end(), [](const GeneratedMaterial& a, const GeneratedMaterial& b) { return a.distance < b.distance; });
+  if (static_cast<int>(pool.size()) > o.count) pool.resize(static_cast<std::size_t>(o.count));
+  const auto t0 = Clock::now();
+  for (GeneratedMaterial& g : pool) {
+    if (o.resolution != o.rank_resolution) {
+      EvalOptions eo;
+      eo.resolution = o.resolution;
+      g.maps = evaluate(g.graph, eo);
+    }
+    g.render = render(g.maps)[0];
+  }
+  res.evaluate_seconds += since(t0);
+  res.materials = std::move(pool);
   return res;
 }
 
