@@ -32,45 +32,51 @@ def main() -> None:
     ap.add_argument("--prompts", type=int, default=40)
     ap.add_argument("--train-pool", type=int, default=0, help="training samples for retrieval (0: all)")
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--top-p", type=float, default=0.9)
+    ap.add_argument("--per-topology", type=int, default=3, help="prompts per validation base graph and variant")
+    ap.add_argument("--skip-validity", action="store_true")
     ap.add_argument("--out", default=None)
     a = ap.parse_args()
     rng = random.Random(a.seed)
     model = matgraph.Model.load(a.model) if a.model else matgraph.Model.default()
     train = matgraph.Dataset(a.dataset, "train")
     val = matgraph.Dataset(a.dataset, "val")
-    report = {"dataset": a.dataset, "model": a.model or "default"}
+    report = {"dataset": a.dataset, "model": a.model or "default", "top_p": a.top_p}
 
-    # Prompts: one validation sample per (base graph, variant), at most --prompts of them.
-    seen, prompts = set(), []
+    # Prompts: up to --per-topology validation samples per (base graph, variant), at most --prompts.
+    seen, prompts = {}, []
     order = list(range(len(val)))
     rng.shuffle(order)
     for i in order:
         s = val[i]
         key = (s["base_id"], s["variant"])
-        if key in seen:
+        if seen.get(key, 0) >= a.per_topology:
             continue
-        seen.add(key)
+        seen[key] = seen.get(key, 0) + 1
         prompts.append(s)
         if len(prompts) >= a.prompts:
             break
 
     # Validity.
+    if a.skip_validity:
+        a.samples = 0
     t0 = time.time()
-    graphs, errors = matgraph.sample(n=a.samples, model=model, seed=a.seed + 1)
+    graphs, errors = matgraph.sample(n=a.samples, model=model, seed=a.seed + 1, top_p=a.top_p)
     ok_u = sum(1 for g in graphs if g is not None and matgraph.check_generated(g, 64) == "")
     t_u = time.time() - t0
     reasons = [e for e in errors if e] + [matgraph.check_generated(g, 64) for g in graphs if g is not None]
-    conds = matgraph.encode(torch.stack([prompts[i % len(prompts)]["image"] for i in range(a.samples)]))
+    conds = matgraph.encode(torch.stack([prompts[i % len(prompts)]["image"] for i in range(max(a.samples, 1))]))
     t0 = time.time()
     ok_c = 0
     for i in range(0, a.samples, 32):
-        gs, es = matgraph.sample(conds[i:i + 32], n=min(32, a.samples - i), model=model, seed=a.seed + 2 + i)
+        gs, es = matgraph.sample(conds[i:i + 32], n=min(32, a.samples - i), model=model, seed=a.seed + 2 + i,
+                                 top_p=a.top_p)
         ok_c += sum(1 for g in gs if g is not None and matgraph.check_generated(g, 64) == "")
         reasons += [e for e in es if e]
     t_c = time.time() - t0
     report["validity"] = {
-        "unconditional": {"samples": a.samples, "valid": ok_u, "share": ok_u / a.samples, "seconds": t_u},
-        "image": {"samples": a.samples, "valid": ok_c, "share": ok_c / a.samples, "seconds": t_c},
+        "unconditional": {"samples": a.samples, "valid": ok_u, "share": ok_u / max(1, a.samples), "seconds": t_u},
+        "image": {"samples": a.samples, "valid": ok_c, "share": ok_c / max(1, a.samples), "seconds": t_c},
         "reasons": sorted({r for r in reasons if r})[:20],
     }
     print(json.dumps(report["validity"], indent=1))
@@ -89,11 +95,14 @@ def main() -> None:
         d_all = ((train_desc - q) ** 2).sum(1)
         rand = torch.tensor(rng.sample(range(len(pool)), 5))
         info = matgraph.generate_materials(p["image"], n=5, candidates=5, model=model, resolution=128, seed=a.seed,
-                                           attempts=15)
+                                           attempts=15, top_p=a.top_p)
+        unc = matgraph.generate_materials(None, n=5, model=model, resolution=128, seed=a.seed, attempts=15, top_p=a.top_p)
+        gen_u = [((matgraph.encode(m["render"]) - q) ** 2).sum().item() for m in unc["materials"]]
         gen = [((matgraph.encode(m["render"]) - q) ** 2).sum().item() for m in info["materials"]]
         rows.append({
             "prompt": p["id"],
             "generated_best_of_5": min(gen) if gen else None,
+            "unconditional_best_of_5": min(gen_u) if gen_u else None,
             "random_best_of_5": d_all[rand].min().item(),
             "retrieval_nearest": d_all.min().item(),
         })
@@ -106,6 +115,7 @@ def main() -> None:
         "pool_read_seconds": t_pool,
         "generate_seconds": t_gen,
         "mean_generated_best_of_5": mean("generated_best_of_5"),
+        "mean_unconditional_best_of_5": mean("unconditional_best_of_5"),
         "mean_random_best_of_5": mean("random_best_of_5"),
         "mean_retrieval_nearest": mean("retrieval_nearest"),
         "generated_beats_random": sum(r["generated_best_of_5"] < r["random_best_of_5"] for r in valid_rows) / max(1, len(valid_rows)),

@@ -90,6 +90,11 @@ SavedState load_state(const std::string& out, ModelPart p, AdamW& opt) {
   const std::string path = state_path(out, p);
   if (!fs::exists(path)) return s;
   SafeTensors st = read_safetensors(path);
+  s.found = true;
+  s.done = st.metadata.at("done") == "1";
+  s.best = std::stod(st.metadata.at("best"));
+  // A finished part keeps the weights saved as its best: the state holds its last ones.
+  if (s.done) return s;
   at::NoGradGuard ng;
   for (std::size_t i = 0; i < opt.names.size(); ++i) {
     for (auto [prefix, dst] : {std::pair<const char*, at::Tensor*>{"w.", &opt.params[i]}, {"m.", &opt.m[i]}, {"v.", &opt.v[i]}}) {
@@ -99,12 +104,9 @@ SavedState load_state(const std::string& out, ModelPart p, AdamW& opt) {
       dst->copy_(it->second);
     }
   }
-  s.found = true;
   s.epoch = std::stoi(st.metadata.at("epoch"));
   s.step = std::stoll(st.metadata.at("step"));
   opt.t = std::stoll(st.metadata.at("adam_t"));
-  s.best = std::stod(st.metadata.at("best"));
-  s.done = st.metadata.at("done") == "1";
   return s;
 }
 
