@@ -21,8 +21,10 @@ fi
 # node model and two of the edge model, so longer runs only keep that checkpoint.
 "$MG" train --data "$DS" --out "$MODEL" --model nodes --epochs 6 --batch 64 --validations 4
 "$MG" train --data "$DS" --out "$MODEL" --model edges --epochs 2 --batch 64 --validations 4
-# The parameter model is the expensive one (about 8 s per step here): a 10,000-sample subset.
+# The parameter model is the expensive one (about 5-8 s per step here): one pass over a
+# 10,000-sample subset, then a second, continuing from it, over another 8,000 with smaller batches.
 "$MG" train --data "$DS" --out "$MODEL" --model params --epochs 1 --batch 64 --validations 4 --max-samples 10000
+"$MG" train --data "$DS" --out "$MODEL" --model params --epochs 1 --batch 32 --validations 4 --max-samples 8000 --seed 1
 mkdir -p libmatgraph/data/models/default
 cp "$MODEL/config.json" "$MODEL/weights.safetensors" libmatgraph/data/models/default/
 echo "train_default: installed $MODEL as libmatgraph/data/models/default (rebuild to embed it)"
