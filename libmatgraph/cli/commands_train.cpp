@@ -40,14 +40,13 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--seed", a->o.seed, "Seed of initialisation, shuffling and condition dropout")->capture_default_str();
   cmd->add_flag("--resume", a->o.resume, "Continue the interrupted run saved in the model folder");
   cmd->add_flag("-q,--quiet", a->quiet, "No progress bar");
-  cmd->callback([a, &app] {
+  cmd->callback([a] {
     TrainOptions o = a->o;
     if (a->model != "all") o.parts = {model_part_from_string(a->model)};
     if (a->node_epochs) o.part_epochs[ModelPart::Nodes] = a->node_epochs;
     if (a->edge_epochs) o.part_epochs[ModelPart::Edges] = a->edge_epochs;
     if (a->param_epochs) o.part_epochs[ModelPart::Params] = a->param_epochs;
     o.threads = 0;
-    (void)app;
     o.command = "matgraph train --data " + o.data + " --out " + o.out + " --model " + a->model + fmt::format(" --epochs {}", o.epochs) +
                 (a->node_epochs ? fmt::format(" --node-epochs {}", a->node_epochs) : "") +
                 (a->edge_epochs ? fmt::format(" --edge-epochs {}", a->edge_epochs) : "") +
