@@ -184,11 +184,20 @@ namespace {
 
 at::Tensor ints(const std::vector<int>& v) { return at::tensor(std::vector<std::int64_t>(v.begin(), v.end()), at::kLong); }
 
-void make_caches(DecodeState& s, const Stack& st, std::int64_t width, std::int64_t cap) {
-  for (const Block& b : st.blocks) {
-    s.keys.push_back(at::zeros({s.batch, b.heads, cap, width / b.heads}, at::kFloat));
-    s.values.push_back(at::zeros({s.batch, b.heads, cap, width / b.heads}, at::kFloat));
+/// A decoding session: the mapped condition and empty key/value caches for every decoder layer.
+DecodeState new_state(ModelPart part, const Condition& cond, const Stack& dec, const at::Tensor& normalised, std::int64_t batch,
+                      std::int64_t cap) {
+  DecodeState s;
+  s.part = part;
+  s.batch = batch;
+  s.capacity = cap;
+  s.condition = cond(normalised, {}, batch);
+  const std::int64_t width = cond.width;
+  for (const Block& b : dec.blocks) {
+    s.keys.push_back(at::zeros({batch, b.heads, cap, width / b.heads}, at::kFloat));
+    s.values.push_back(at::zeros({batch, b.heads, cap, width / b.heads}, at::kFloat));
   }
+  return s;
 }
 
 void check_step(const DecodeState& s, ModelPart p, std::size_t n) {
@@ -210,13 +219,7 @@ at::Tensor batch_condition(const at::Tensor& cond, std::int64_t batch) {
 DecodeState Model::begin_nodes(const at::Tensor& condition, std::int64_t batch, std::int64_t capacity) const {
   at::NoGradGuard ng;
   const NodeNet& n = *impl_->nodes;
-  DecodeState s;
-  s.part = ModelPart::Nodes;
-  s.batch = batch;
-  s.capacity = capacity;
-  s.condition = n.cond(impl_->normalise(batch_condition(condition, batch)), {}, batch);
-  make_caches(s, n.dec, impl_->config.nodes.width, capacity);
-  return s;
+  return new_state(ModelPart::Nodes, n.cond, n.dec, impl_->normalise(batch_condition(condition, batch)), batch, capacity);
 }
 
 at::Tensor Model::step_nodes(DecodeState& s, const NodeStepInput& in) const {
@@ -244,14 +247,9 @@ DecodeState Model::begin_edges(const at::Tensor& condition, std::int64_t batch, 
                                const at::Tensor& slot_mask, std::int64_t capacity) const {
   at::NoGradGuard ng;
   const EdgeNet& e = *impl_->edges;
-  DecodeState s;
-  s.part = ModelPart::Edges;
-  s.batch = batch;
-  s.capacity = capacity;
-  s.condition = e.cond(impl_->normalise(batch_condition(condition, batch)), {}, batch);
+  DecodeState s = new_state(ModelPart::Edges, e.cond, e.dec, impl_->normalise(batch_condition(condition, batch)), batch, capacity);
   s.memory = e.encode(slots, slot_mask, s.condition);
   s.memory_mask = slot_mask;
-  make_caches(s, e.dec, impl_->config.edges.width, capacity);
   return s;
 }
 
@@ -270,13 +268,8 @@ DecodeState Model::begin_params(const at::Tensor& condition, std::int64_t batch,
                                 const at::Tensor& node_mask, const at::Tensor& adjacency, std::int64_t capacity) const {
   at::NoGradGuard ng;
   const ParamNet& p = *impl_->params;
-  DecodeState s;
-  s.part = ModelPart::Params;
-  s.batch = batch;
-  s.capacity = capacity;
-  s.condition = p.cond(impl_->normalise(batch_condition(condition, batch)), {}, batch);
+  DecodeState s = new_state(ModelPart::Params, p.cond, p.dec, impl_->normalise(batch_condition(condition, batch)), batch, capacity);
   s.memory = p.encode(nodes, node_mask, adjacency, s.condition);
-  make_caches(s, p.dec, impl_->config.params.width, capacity);
   return s;
 }
 
