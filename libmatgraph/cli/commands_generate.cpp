@@ -60,8 +60,8 @@ void add_generate_command(CLI::App& app) {
     o.max_attempts = a->attempts;
     o.candidates = a->candidates;
     o.batch = a->batch;
-    const int wanted = std::max(o.count, o.candidates > 0 ? o.candidates : (prompt.defined() ? 2 * o.count : o.count));
-    const int total = o.max_attempts > 0 ? o.max_attempts : 3 * wanted;
+    const auto budget = generate_budget(o, prompt.defined());
+    const int wanted = budget.first, total = budget.second;
     o.progress = [line, wanted, total](int valid, int sampled) {
       line->show(fmt::format("generate {} {}/{} usable, {} sampled (at most {})", bar(static_cast<double>(valid) / wanted), valid, wanted,
                              sampled, total),

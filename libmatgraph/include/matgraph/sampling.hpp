@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "matgraph/core.hpp"
@@ -97,6 +98,10 @@ struct GenerateResult {
   std::vector<std::string> invalid_reasons;  ///< one per invalid sample
   double sample_seconds = 0.0, evaluate_seconds = 0.0;
 };
+
+/// How many usable candidates generate() ranks and how many graphs it samples at most, for these
+/// options with or without a prompt: {candidates, attempts}.
+MATGRAPH_API std::pair<int, int> generate_budget(const GenerateOptions& opts, bool with_prompt);
 
 /// Generates materials for an image prompt (3 x H x W sRGB in [0, 1], any size >= 16 px; undefined
 /// for unconditional generation) with the model's encoder. EvalError for a bad image.

@@ -12,6 +12,11 @@
 
 namespace matgraph {
 
+std::pair<int, int> generate_budget(const GenerateOptions& o, bool with_prompt) {
+  const int wanted = std::max(o.count, o.candidates > 0 ? o.candidates : (with_prompt ? 2 * o.count : o.count));
+  return {wanted, o.max_attempts > 0 ? o.max_attempts : 3 * wanted};
+}
+
 GenerateResult generate(const Model& m, const at::Tensor& image, const GenerateOptions& o) {
   using Clock = std::chrono::steady_clock;
   auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
@@ -27,8 +32,7 @@ GenerateResult generate(const Model& m, const at::Tensor& image, const GenerateO
       throw EvalError(fmt::format("generate: the prompt must be a 3 x H x W image of at least 16 px, got {}", fmt::join(image.sizes(), "x")));
     prompt = encoder->encode(image.to(at::kFloat).narrow(0, 0, 3).unsqueeze(0));  // 1 x dim
   }
-  const int wanted = std::max(o.count, o.candidates > 0 ? o.candidates : (prompt.defined() ? 2 * o.count : o.count));
-  const int attempts = o.max_attempts > 0 ? o.max_attempts : 3 * wanted;
+  const auto [wanted, attempts] = generate_budget(o, prompt.defined());
   GenerateResult res;
   std::vector<GeneratedMaterial> pool;
   for (int round = 0; res.sampled < attempts && static_cast<int>(pool.size()) < wanted; ++round) {
