@@ -9,10 +9,13 @@ descriptors of 128 px renders (the dataset's stored condition vectors are exactl
   - generated: the best of 5 generated graphs (conditioned on the prompt's stored 64 px image,
     rendered at 128 px and encoded),
   - random: the best of 5 random training samples,
-  - retrieval: the nearest training sample of all (nearest-neighbour retrieval).
+  - retrieval: the nearest training sample of all (nearest-neighbour retrieval),
+  - unconditional: the best of 5 unconditional samples,
+  - and, with --ranked N (the seed's protocol: N candidates ranked, the top 5 kept), the best of
+    the top 5 of N generated graphs against the best of N random training samples (equal budget).
 
     PYTHONPATH=build/python /usr/bin/python3 scripts/evaluate_generation.py DATASET [--model DIR]
-        [--samples 200] [--prompts 40] [--out report.json]
+        [--samples 200] [--prompts 40] [--guidance W] [--ranked 30] [--out report.json]
 """
 import argparse
 import json
@@ -34,6 +37,8 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--top-p", type=float, default=0.9)
     ap.add_argument("--per-topology", type=int, default=3, help="prompts per validation base graph and variant")
+    ap.add_argument("--guidance", type=float, default=None, help="classifier-free guidance (default: the library's)")
+    ap.add_argument("--ranked", type=int, default=0, help="also rank this many candidates per prompt (0: skip)")
     ap.add_argument("--skip-validity", action="store_true")
     ap.add_argument("--out", default=None)
     a = ap.parse_args()
@@ -41,7 +46,8 @@ def main() -> None:
     model = matgraph.Model.load(a.model) if a.model else matgraph.Model.default()
     train = matgraph.Dataset(a.dataset, "train")
     val = matgraph.Dataset(a.dataset, "val")
-    report = {"dataset": a.dataset, "model": a.model or "default", "top_p": a.top_p}
+    report = {"dataset": a.dataset, "model": a.model or "default", "top_p": a.top_p, "guidance": a.guidance}
+    gkw = {} if a.guidance is None else {"guidance": a.guidance}
 
     # Prompts: up to --per-topology validation samples per (base graph, variant), at most --prompts.
     seen, prompts = {}, []
@@ -70,7 +76,7 @@ def main() -> None:
     ok_c = 0
     for i in range(0, a.samples, 32):
         gs, es = matgraph.sample(conds[i:i + 32], n=min(32, a.samples - i), model=model, seed=a.seed + 2 + i,
-                                 top_p=a.top_p)
+                                 top_p=a.top_p, **({} if a.guidance is None else {"guidance": a.guidance}))
         ok_c += sum(1 for g in gs if g is not None and matgraph.check_generated(g, 64) == "")
         reasons += [e for e in es if e]
     t_c = time.time() - t0
@@ -90,22 +96,29 @@ def main() -> None:
     t_pool = time.time() - t0
     rows = []
     t0 = time.time()
-    for p in prompts:
+    dist = lambda info: [((matgraph.encode(m["render"]) - q) ** 2).sum().item() for m in info["materials"]]  # noqa: E731
+    for j, p in enumerate(prompts):
         q = p["condition"].unsqueeze(0)  # the prompt's 128 px render, encoded
         d_all = ((train_desc - q) ** 2).sum(1)
-        rand = torch.tensor(rng.sample(range(len(pool)), 5))
-        info = matgraph.generate_materials(p["image"], n=5, candidates=5, model=model, resolution=128, seed=a.seed,
-                                           attempts=15, top_p=a.top_p)
-        unc = matgraph.generate_materials(None, n=5, model=model, resolution=128, seed=a.seed, attempts=15, top_p=a.top_p)
-        gen_u = [((matgraph.encode(m["render"]) - q) ** 2).sum().item() for m in unc["materials"]]
-        gen = [((matgraph.encode(m["render"]) - q) ** 2).sum().item() for m in info["materials"]]
-        rows.append({
+        rand = torch.tensor(rng.sample(range(len(pool)), max(5, a.ranked)))
+        seed = a.seed + 1000 * j  # independent samples for every prompt
+        gen = dist(matgraph.generate_materials(p["image"], n=5, candidates=5, model=model, resolution=128, seed=seed,
+                                               attempts=15, top_p=a.top_p, **gkw))
+        gen_u = dist(matgraph.generate_materials(None, n=5, model=model, resolution=128, seed=seed, attempts=15,
+                                                 top_p=a.top_p))
+        row = {
             "prompt": p["id"],
             "generated_best_of_5": min(gen) if gen else None,
             "unconditional_best_of_5": min(gen_u) if gen_u else None,
-            "random_best_of_5": d_all[rand].min().item(),
+            "random_best_of_5": d_all[rand[:5]].min().item(),
             "retrieval_nearest": d_all.min().item(),
-        })
+        }
+        if a.ranked:
+            ranked = dist(matgraph.generate_materials(p["image"], n=5, candidates=a.ranked, model=model, resolution=128,
+                                                      seed=seed + 1, attempts=3 * a.ranked, top_p=a.top_p, **gkw))
+            row["generated_ranked_best_of_5"] = min(ranked) if ranked else None
+            row["random_best_of_ranked"] = d_all[rand].min().item()
+        rows.append(row)
     t_gen = time.time() - t0
     valid_rows = [r for r in rows if r["generated_best_of_5"] is not None]
     mean = lambda k: sum(r[k] for r in valid_rows) / max(1, len(valid_rows))  # noqa: E731
@@ -118,6 +131,11 @@ def main() -> None:
         "mean_unconditional_best_of_5": mean("unconditional_best_of_5"),
         "mean_random_best_of_5": mean("random_best_of_5"),
         "mean_retrieval_nearest": mean("retrieval_nearest"),
+        **({"ranked_candidates": a.ranked, "mean_generated_ranked_best_of_5": mean("generated_ranked_best_of_5"),
+            "mean_random_best_of_ranked": mean("random_best_of_ranked"),
+            "ranked_beats_random": sum(r["generated_ranked_best_of_5"] < r["random_best_of_ranked"] for r in valid_rows
+                                       if r.get("generated_ranked_best_of_5") is not None) / max(1, len(valid_rows))}
+           if a.ranked else {}),
         "generated_beats_random": sum(r["generated_best_of_5"] < r["random_best_of_5"] for r in valid_rows) / max(1, len(valid_rows)),
         "generated_beats_retrieval": sum(r["generated_best_of_5"] < r["retrieval_nearest"] for r in valid_rows) / max(1, len(valid_rows)),
         "rows": rows,

@@ -134,9 +134,22 @@ void bind_models(py::module_& m) {
 
   m.def(
       "sample",
-      [](py::object condition, int n, py::object model, std::uint64_t seed, double top_p, double temperature, int batch) {
+      [](py::object condition, int n, py::object model, std::uint64_t seed, double top_p, double temperature, int batch,
+         py::object prefix, const std::string& keep, double guidance) {
         std::unique_ptr<Model> own;
         const Model& mm = model_arg(model, own);
+        std::vector<matgraph::GraphPrefix> prefixes;
+        if (!prefix.is_none()) {
+          const matgraph::PrefixKeep k = matgraph::prefix_keep_from_string(keep);
+          if (py::isinstance<matgraph::Graph>(prefix)) {
+            prefixes.push_back(matgraph::prefix_of(prefix.cast<const matgraph::Graph&>(), mm.vocabulary(), k));
+          } else {
+            for (py::handle g : prefix) {
+              if (!py::isinstance<matgraph::Graph>(g)) throw py::type_error("prefix: expected a Graph or a list of Graphs");
+              prefixes.push_back(matgraph::prefix_of(g.cast<const matgraph::Graph&>(), mm.vocabulary(), k));
+            }
+          }
+        }
         at::Tensor c;
         if (!condition.is_none()) c = THPVariable_Check(condition.ptr()) ? THPVariable_Unpack(condition.ptr()) : throw py::type_error("condition: expected a torch.Tensor or None");
         matgraph::SampleOptions o;
@@ -145,6 +158,8 @@ void bind_models(py::module_& m) {
         o.top_p = top_p;
         o.temperature = temperature;
         o.batch = batch;
+        o.prefixes = std::move(prefixes);
+        o.guidance = guidance;
         std::vector<matgraph::SampledGraph> s;
         {
           py::gil_scoped_release nogil;
@@ -157,12 +172,15 @@ void bind_models(py::module_& m) {
         return py::make_tuple(out, errors);
       },
       py::arg("condition") = py::none(), py::kw_only(), py::arg("n") = 30, py::arg("model") = py::none(), py::arg("seed") = 0,
-      py::arg("top_p") = 0.9, py::arg("temperature") = 1.0, py::arg("batch") = 32,
+      py::arg("top_p") = 0.9, py::arg("temperature") = 1.0, py::arg("batch") = 32, py::arg("prefix") = py::none(),
+      py::arg("keep") = "structure", py::arg("guidance") = 1.0,
       "Samples n graphs for a condition vector (dim or n x dim; None: unconditional). Returns (graphs, errors):\n"
-      "a graph is None where sampling hit a dead end, and errors[i] says why. No evaluation or ranking.");
+      "a graph is None where sampling hit a dead end, and errors[i] says why. No evaluation or ranking.\n"
+      "prefix: a Graph (or one per sample) whose part named by keep is kept: 'nodes' (edges and parameters\n"
+      "are sampled), 'structure' (nodes and edges: new parameters) or 'all'.");
 
   auto gen = [](py::object image, int n, py::object model, std::uint64_t seed, int resolution, double top_p, int attempts,
-                int batch, int candidates) {
+                int batch, int candidates, double guidance) {
     std::unique_ptr<Model> own;
     const Model& mm = model_arg(model, own);
     at::Tensor img;
@@ -179,28 +197,31 @@ void bind_models(py::module_& m) {
     o.max_attempts = attempts;
     o.candidates = candidates;
     o.batch = batch;
+    o.guidance = guidance;
     py::gil_scoped_release nogil;
     return matgraph::generate(mm, img, o);
   };
   m.def(
       "generate",
       [gen](py::object image, int n, py::object model, std::uint64_t seed, int resolution, double top_p, int attempts, int batch,
-            int candidates) {
-        matgraph::GenerateResult r = gen(image, n, model, seed, resolution, top_p, attempts, batch, candidates);
+            int candidates, double guidance) {
+        matgraph::GenerateResult r = gen(image, n, model, seed, resolution, top_p, attempts, batch, candidates, guidance);
         py::list out;
         for (auto& g : r.materials) out.append(py::cast(std::move(g.graph)));
         return out;
       },
       py::arg("image") = py::none(), py::kw_only(), py::arg("n") = 30, py::arg("model") = py::none(), py::arg("seed") = 0,
       py::arg("resolution") = 256, py::arg("top_p") = 0.9, py::arg("attempts") = 0, py::arg("batch") = 32, py::arg("candidates") = 0,
+      py::arg("guidance") = matgraph::GenerateOptions{}.guidance,
       "Generates n valid material graphs for an image prompt (path or 3 x H x W tensor in [0, 1]; None:\n"
       "unconditional), closest to the prompt first: the n closest of `candidates` usable ones (0: 2 n with\n"
-      "a prompt, n without). model: None (the default), a folder or a matgraph.Model.");
+      "a prompt, n without). model: None (the default), a folder or a matgraph.Model. guidance: classifier-free\n"
+      "guidance weight with a prompt (1: plain conditional sampling).");
   m.def(
       "generate_materials",
       [gen](py::object image, int n, py::object model, std::uint64_t seed, int resolution, double top_p, int attempts, int batch,
-            int candidates) {
-        matgraph::GenerateResult r = gen(image, n, model, seed, resolution, top_p, attempts, batch, candidates);
+            int candidates, double guidance) {
+        matgraph::GenerateResult r = gen(image, n, model, seed, resolution, top_p, attempts, batch, candidates, guidance);
         py::list mats;
         for (auto& g : r.materials) {
           py::dict d;
@@ -223,6 +244,7 @@ void bind_models(py::module_& m) {
       },
       py::arg("image") = py::none(), py::kw_only(), py::arg("n") = 30, py::arg("model") = py::none(), py::arg("seed") = 0,
       py::arg("resolution") = 256, py::arg("top_p") = 0.9, py::arg("attempts") = 0, py::arg("batch") = 32, py::arg("candidates") = 0,
+      py::arg("guidance") = matgraph::GenerateOptions{}.guidance,
       "Like generate, with every material's maps, render and descriptor distance, and the sampling counts.");
   m.def("check_generated", [](const matgraph::Graph& g, int res) { py::gil_scoped_release nogil; return matgraph::check_generated(g, res); },
         py::arg("graph"), py::arg("resolution") = 128,

@@ -23,6 +23,7 @@ struct GenerateArgs {
   int n = 30, res = 256, attempts = 0, batch = 32, candidates = 0;
   std::uint64_t seed = 0;
   double top_p = 0.9;
+  double guidance = matgraph::GenerateOptions{}.guidance;
   bool quiet = false;
 };
 
@@ -37,6 +38,9 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("--seed", a->seed, "Random seed (same seed, same graphs)")->capture_default_str();
   cmd->add_option("--res", a->res, "Resolution of the maps and renders")->check(CLI::IsMember({16, 32, 64, 128, 256, 512, 1024, 2048}))->capture_default_str();
   cmd->add_option("--top-p", a->top_p, "Nucleus sampling threshold")->check(CLI::Range(0.01, 1.0))->capture_default_str();
+  cmd->add_option("--guidance", a->guidance, "Classifier-free guidance weight with --image (1: plain conditional)")
+      ->check(CLI::Range(0.0, 20.0))
+      ->capture_default_str();
   cmd->add_option("--candidates", a->candidates, "Usable graphs ranked to pick the N closest (default 2 N with --image, else N)")
       ->check(CLI::Range(0, 100000));
   cmd->add_option("--attempts", a->attempts, "Graphs sampled at most (default 3 x candidates)")->check(CLI::Range(0, 100000));
@@ -57,6 +61,7 @@ void add_generate_command(CLI::App& app) {
     o.resolution = a->res;
     o.rank_resolution = std::min(a->res, 128);
     o.top_p = a->top_p;
+    o.guidance = a->guidance;
     o.max_attempts = a->attempts;
     o.candidates = a->candidates;
     o.batch = a->batch;

@@ -223,6 +223,58 @@ TEST_CASE("a prefix is kept, and a prefix that breaks the rules is reported", "[
   CHECK_THROWS_AS(sample_graphs(m, {}, o), Error);
 }
 
+TEST_CASE("prefix_of keeps a graph's nodes or its structure", "[sampling]") {
+  Model m = random_model();
+  const Graph& g = graphs()[2];
+  SampleOptions o;
+  o.count = 3;
+  o.seed = 4;
+  o.prefixes = {prefix_of(g, m.vocabulary(), PrefixKeep::Structure)};
+  const GraphSequences s = linearize(g, m.vocabulary());
+  for (const auto& r : sample_graphs(m, {}, o)) {
+    REQUIRE(r.ok);
+    CHECK(topology_id(r.graph) == topology_id(g));  // new parameters on the same structure
+  }
+  o.prefixes = {prefix_of(g, m.vocabulary(), PrefixKeep::Nodes)};
+  for (const auto& r : sample_graphs(m, {}, o))
+    if (r.ok && r.removed_nodes == 0) CHECK(r.sequences.nodes.types == s.nodes.types);
+  o.prefixes = {prefix_of(g, m.vocabulary(), PrefixKeep::All)};
+  for (const auto& r : sample_graphs(m, {}, o)) CHECK(r.sequences.params.tokens == s.params.tokens);
+  CHECK(prefix_keep_from_string("nodes") == PrefixKeep::Nodes);
+  CHECK_THROWS_AS(prefix_keep_from_string("edges"), Error);
+  Graph foreign = g;
+  foreign.nodes()[0].type = "no_such_type";
+  CHECK_THROWS(prefix_of(foreign, m.vocabulary(), PrefixKeep::Nodes));
+}
+
+TEST_CASE("classifier-free guidance changes conditional samples and keeps them valid", "[sampling]") {
+  Model m = random_model();
+  const at::Tensor cond = at::randn({300}, at::TensorOptions().dtype(at::kFloat));
+  SampleOptions o;
+  o.count = 12;
+  o.seed = 9;
+  SampleOptions w1 = o, w3 = o;
+  w1.guidance = 1.0;
+  w3.guidance = 3.0;
+  const auto a = sample_graphs(m, cond, o), b = sample_graphs(m, cond, w1), c = sample_graphs(m, cond, w3);
+  int differ = 0, ok = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    CHECK(a[i].graph.to_json() == b[i].graph.to_json());  // 1 is plain conditional sampling
+    if (!c[i].ok) continue;
+    ++ok;
+    CHECK_NOTHROW(validate(c[i].graph));
+    if (c[i].graph.to_json() != a[i].graph.to_json()) ++differ;
+  }
+  CHECK(ok >= 9);
+  CHECK(differ > 0);
+  // Without a condition guidance has nothing to amplify: unconditional samples are unchanged.
+  const auto u1 = sample_graphs(m, {}, o), u3 = sample_graphs(m, {}, w3);
+  for (std::size_t i = 0; i < u1.size(); ++i) CHECK(u1[i].graph.to_json() == u3[i].graph.to_json());
+  SampleOptions bad = o;
+  bad.guidance = -1.0;
+  CHECK_THROWS_AS(sample_graphs(m, cond, bad), Error);
+}
+
 TEST_CASE("sampling refuses untrained models and wrong conditions", "[sampling]") {
   Model m(Vocabulary::fit(graphs()), small_config(), "texture", 300);
   CHECK_THROWS_AS(sample_graphs(m, {}, {}), ModelError);

@@ -64,6 +64,27 @@ def test_sample_is_deterministic(trained):
     assert len(c) == 2
 
 
+def test_sample_prefix_and_guidance(trained):
+    model, _, _ = trained
+    m = matgraph.Model.load(model)
+    g = matgraph.Graph.load(str(EXAMPLE_GRAPHS[0]))
+    g = matgraph.split_switches(matgraph.clean_graph(g))[0][0]
+    graphs, errors = matgraph.sample(n=2, model=m, prefix=g, keep="structure", seed=1)
+    for s, e in zip(graphs, errors):
+        assert s is not None, e
+        assert matgraph.topology_id(s) == matgraph.topology_id(g)
+    cond = matgraph.encode(str(PROMPT))[0]
+    guided, _ = matgraph.sample(cond, n=3, model=m, guidance=2.5, seed=2)
+    plain, _ = matgraph.sample(cond, n=3, model=m, guidance=1.0, seed=2)
+    again, _ = matgraph.sample(cond, n=3, model=m, seed=2)
+    assert [x.to_json() if x else None for x in plain] == [x.to_json() if x else None for x in again]
+    assert len(guided) == 3
+    with pytest.raises(matgraph.Error):
+        matgraph.sample(n=1, model=m, prefix=g, keep="edges")
+    with pytest.raises(TypeError):
+        matgraph.sample(n=1, model=m, prefix=[42])
+
+
 def test_bad_input(tmp_path, trained):
     with pytest.raises(matgraph.ModelError):
         matgraph.Model.load(tmp_path / "none")

@@ -28,6 +28,16 @@ struct GraphPrefix {
   std::vector<int> params;                  ///< parameter tokens
 };
 
+/// What prefix_of keeps of a graph: its node sequence (edges and parameters are sampled), its
+/// structure (nodes and edges: new parameters are sampled), or everything.
+enum class PrefixKeep { Nodes, Structure, All };
+
+/// The prefix that keeps part of `g` (linearised with `vocab`). ValidationError when one of its
+/// node types is not in the vocabulary.
+MATGRAPH_API GraphPrefix prefix_of(const Graph& g, const Vocabulary& vocab, PrefixKeep keep);
+/// "nodes", "structure" or "all"; Error otherwise.
+MATGRAPH_API PrefixKeep prefix_keep_from_string(const std::string& s);
+
 /// Seconds spent in each stage (summed over worker threads), for profiling.
 struct SampleTimings {
   double nodes = 0.0, edges = 0.0, prune = 0.0, params = 0.0;
@@ -39,6 +49,11 @@ struct SampleOptions {
   std::uint64_t seed = 0;
   double top_p = 0.9;        ///< nucleus: keep the most likely tokens up to this probability
   double temperature = 1.0;
+  /// Classifier-free guidance weight w (with a condition): every step's logits are
+  /// unconditional + w x (conditional - unconditional), so w > 1 follows the prompt more closely
+  /// (the models learned both through condition dropout); 1: plain conditional sampling, at half
+  /// the cost.
+  double guidance = 1.0;
   int batch = 32;            ///< samples decoded together
   /// One prefix for every sample, or one per sample (count entries); empty: none.
   std::vector<GraphPrefix> prefixes;
@@ -76,6 +91,7 @@ struct GenerateOptions {
   int max_attempts = 0;         ///< graphs sampled at most (0: 3 x candidates)
   std::uint64_t seed = 0;
   double top_p = 0.9;
+  double guidance = 1.0;        ///< classifier-free guidance with a prompt (SampleOptions::guidance)
   int batch = 32;
   int resolution = 256;         ///< of the returned maps and renders
   int rank_resolution = 128;    ///< of the check and of the renders compared with the prompt

@@ -125,6 +125,8 @@ void sample_edges(const Model& m, const at::Tensor& cond, Batch& b, const Sample
   const auto B = static_cast<std::int64_t>(b.size());
   const int cap = 2 * c.max_edges + 2;
   DecodeState st = m.begin_edges(cond, B, slots, mask, cap);
+  const bool guide = cond.defined() && o.guidance != 1.0;
+  DecodeState su = guide ? m.begin_edges({}, B, slots, mask, cap) : DecodeState{};
   const auto S = slots.size(1);
   for (int t = 0; t + 1 < cap; ++t) {
     bool any = false;
@@ -134,7 +136,7 @@ void sample_edges(const Model& m, const at::Tensor& cond, Batch& b, const Sample
       in.slot.push_back(states[k].done ? 1 : b[k]->edges.back());
     }
     if (!any) break;
-    at::Tensor logits = m.step_edges(st, in).contiguous();
+    at::Tensor logits = guided(m.step_edges(st, in), guide ? m.step_edges(su, in) : at::Tensor(), o.guidance);
     const bool input_side = (t + 1) % 2 == 1;
     for (std::size_t k = 0; k < b.size(); ++k) {
       EdgeState& s = states[k];

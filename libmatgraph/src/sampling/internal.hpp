@@ -14,6 +14,10 @@ namespace matgraph::sampling_detail {
 /// draw. Returns -1 when nothing is allowed.
 int nucleus(const float* logits, const std::vector<char>& allowed, double top_p, double temperature, std::mt19937_64& rng);
 
+/// Classifier-free guidance: lu + w (lc - lu), -inf where either is not finite; lc when lu is
+/// undefined (no guidance). Contiguous.
+at::Tensor guided(const at::Tensor& lc, const at::Tensor& lu, double w);
+
 /// The state of one sample across the stages.
 struct Draft {
   std::mt19937_64 rng;

@@ -23,6 +23,8 @@ void sample_nodes(const Model& m, const at::Tensor& cond, Batch& b, const Sample
   const auto B = static_cast<std::int64_t>(b.size());
   const int cap = c.max_nodes + 2;
   DecodeState st = m.begin_nodes(cond, B, cap);
+  const bool guide = cond.defined() && o.guidance != 1.0;
+  DecodeState su = guide ? m.begin_nodes({}, B, cap) : DecodeState{};
   std::vector<char> done(b.size(), 0);
   std::vector<int> slots_used(b.size(), 0);
   std::vector<std::vector<char>> used_outputs(b.size(), std::vector<char>(static_cast<std::size_t>(T), 0));
@@ -42,7 +44,8 @@ void sample_nodes(const Model& m, const at::Tensor& cond, Batch& b, const Sample
     }
     if (!any) break;
     at::Tensor h = m.step_nodes(st, in);
-    at::Tensor dl = m.node_depth_logits(h).contiguous();
+    at::Tensor hu = guide ? m.step_nodes(su, in) : at::Tensor();
+    at::Tensor dl = guided(m.node_depth_logits(h), guide ? m.node_depth_logits(hu) : at::Tensor(), o.guidance);
     const auto D = dl.size(1);
     std::vector<int> next_depth(b.size(), 0);
     for (std::size_t k = 0; k < b.size(); ++k) {
@@ -72,7 +75,8 @@ void sample_nodes(const Model& m, const at::Tensor& cond, Batch& b, const Sample
       if (nd < 0) d.fail(fmt::format("node {}: no valid depth", t));
       next_depth[k] = std::max(nd, 0);
     }
-    at::Tensor tl = m.node_type_logits(h, next_depth).contiguous();
+    at::Tensor tl = guided(m.node_type_logits(h, next_depth), guide ? m.node_type_logits(hu, next_depth) : at::Tensor(),
+                           o.guidance);
     for (std::size_t k = 0; k < b.size(); ++k) {
       if (done[k]) continue;
       Draft& d = *b[k];

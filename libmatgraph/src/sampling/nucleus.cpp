@@ -1,6 +1,9 @@
 // Nucleus (top-p) sampling over the valid tokens.
 #include <algorithm>
+#include <ATen/ATen.h>
+
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "sampling/internal.hpp"
@@ -48,6 +51,12 @@ int nucleus(const float* logits, const std::vector<char>& allowed, double top_p,
     if (r <= 0) return p[k].second;
   }
   return p[keep - 1].second;
+}
+
+at::Tensor guided(const at::Tensor& lc, const at::Tensor& lu, double w) {
+  if (!lu.defined()) return lc.contiguous();
+  at::Tensor g = lu + (lc - lu) * w;
+  return at::where(at::isfinite(lc) & at::isfinite(lu), g, at::full({}, -std::numeric_limits<float>::infinity())).contiguous();
 }
 
 }  // namespace matgraph::sampling_detail
