@@ -2,6 +2,7 @@
 // time of each stage), unconditional and for an image prompt. Prints a table; docs/performance.md
 // records it.
 //   build/bin/matgraph_bench_generate [--model DIR] [--graphs N] [--threads T] [--guidance W]
+//       [--param-guidance W]
 #include <fmt/format.h>
 
 #include <chrono>
@@ -17,12 +18,13 @@ using namespace matgraph;
 int main(int argc, char** argv) {
   std::string model_dir;
   int graphs = 64, threads = 0;
-  double guidance = 1.0;
+  double guidance = 1.0, param_guidance = 1.0;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--model")) model_dir = argv[i + 1];
     else if (!std::strcmp(argv[i], "--graphs")) graphs = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--guidance")) guidance = std::atof(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--param-guidance")) param_guidance = std::atof(argv[i + 1]);
   }
   set_num_threads(threads);
   std::unique_ptr<Model> own;
@@ -39,7 +41,7 @@ int main(int argc, char** argv) {
       o.batch = batch;
       o.count = batch == 1 ? std::max(4, graphs / 8) : graphs;
       o.seed = 1;
-      if (conditioned) o.guidance = guidance;
+      if (conditioned) o.guidance = guidance, o.param_guidance = param_guidance;
       SampleTimings t;
       o.timings = &t;
       sample_graphs(m, conditioned ? prompt : at::Tensor(), {.count = 2, .batch = 2});  // warm-up
@@ -48,7 +50,8 @@ int main(int argc, char** argv) {
       const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       int ok = 0;
       for (const auto& g : s) ok += g.ok;
-      fmt::print("{:<14} {:>6} {:>7} {:>9.4f} {:>8.2f} {:>8.2f} {:>8.2f} {:>8.2f} {:>6}\n", conditioned ? (guidance == 1.0 ? std::string("image") : fmt::format("image w={}", guidance))
+      fmt::print("{:<14} {:>6} {:>7} {:>9.4f} {:>8.2f} {:>8.2f} {:>8.2f} {:>8.2f} {:>6}\n", conditioned ? (guidance == 1.0 && param_guidance == 1.0 ? std::string("image")
+                                                                    : fmt::format("image w={}/{}", guidance, param_guidance))
                              : std::string("unconditional"), batch,
                  o.count, secs / o.count, t.nodes, t.edges, t.params, secs, ok);
     }

@@ -135,7 +135,7 @@ void bind_models(py::module_& m) {
   m.def(
       "sample",
       [](py::object condition, int n, py::object model, std::uint64_t seed, double top_p, double temperature, int batch,
-         py::object prefix, const std::string& keep, double guidance) {
+         py::object prefix, const std::string& keep, double guidance, double param_guidance) {
         std::unique_ptr<Model> own;
         const Model& mm = model_arg(model, own);
         std::vector<matgraph::GraphPrefix> prefixes;
@@ -160,6 +160,7 @@ void bind_models(py::module_& m) {
         o.batch = batch;
         o.prefixes = std::move(prefixes);
         o.guidance = guidance;
+        o.param_guidance = param_guidance;
         std::vector<matgraph::SampledGraph> s;
         {
           py::gil_scoped_release nogil;
@@ -173,14 +174,14 @@ void bind_models(py::module_& m) {
       },
       py::arg("condition") = py::none(), py::kw_only(), py::arg("n") = 30, py::arg("model") = py::none(), py::arg("seed") = 0,
       py::arg("top_p") = 0.9, py::arg("temperature") = 1.0, py::arg("batch") = 32, py::arg("prefix") = py::none(),
-      py::arg("keep") = "structure", py::arg("guidance") = 1.0,
+      py::arg("keep") = "structure", py::arg("guidance") = 1.0, py::arg("param_guidance") = 1.0,
       "Samples n graphs for a condition vector (dim or n x dim; None: unconditional). Returns (graphs, errors):\n"
       "a graph is None where sampling hit a dead end, and errors[i] says why. No evaluation or ranking.\n"
       "prefix: a Graph (or one per sample) whose part named by keep is kept: 'nodes' (edges and parameters\n"
       "are sampled), 'structure' (nodes and edges: new parameters) or 'all'.");
 
   auto gen = [](py::object image, int n, py::object model, std::uint64_t seed, int resolution, double top_p, int attempts,
-                int batch, int candidates, double guidance) {
+                int batch, int candidates, double guidance, double param_guidance) {
     std::unique_ptr<Model> own;
     const Model& mm = model_arg(model, own);
     at::Tensor img;
@@ -198,14 +199,16 @@ void bind_models(py::module_& m) {
     o.candidates = candidates;
     o.batch = batch;
     o.guidance = guidance;
+    o.param_guidance = param_guidance;
     py::gil_scoped_release nogil;
     return matgraph::generate(mm, img, o);
   };
   m.def(
       "generate",
       [gen](py::object image, int n, py::object model, std::uint64_t seed, int resolution, double top_p, int attempts, int batch,
-            int candidates, double guidance) {
-        matgraph::GenerateResult r = gen(image, n, model, seed, resolution, top_p, attempts, batch, candidates, guidance);
+            int candidates, double guidance, double param_guidance) {
+        matgraph::GenerateResult r =
+            gen(image, n, model, seed, resolution, top_p, attempts, batch, candidates, guidance, param_guidance);
         py::list out;
         for (auto& g : r.materials) out.append(py::cast(std::move(g.graph)));
         return out;
@@ -213,15 +216,18 @@ void bind_models(py::module_& m) {
       py::arg("image") = py::none(), py::kw_only(), py::arg("n") = 30, py::arg("model") = py::none(), py::arg("seed") = 0,
       py::arg("resolution") = 256, py::arg("top_p") = 0.9, py::arg("attempts") = 0, py::arg("batch") = 32, py::arg("candidates") = 0,
       py::arg("guidance") = matgraph::GenerateOptions{}.guidance,
+      py::arg("param_guidance") = matgraph::GenerateOptions{}.param_guidance,
       "Generates n valid material graphs for an image prompt (path or 3 x H x W tensor in [0, 1]; None:\n"
       "unconditional), closest to the prompt first: the n closest of `candidates` usable ones (0: 2 n with\n"
       "a prompt, n without). model: None (the default), a folder or a matgraph.Model. guidance: classifier-free\n"
-      "guidance weight with a prompt (1: plain conditional sampling).");
+      "guidance weight of the structure with a prompt (1: plain conditional sampling), param_guidance that of\n"
+      "the parameters (negative: the same as guidance).");
   m.def(
       "generate_materials",
       [gen](py::object image, int n, py::object model, std::uint64_t seed, int resolution, double top_p, int attempts, int batch,
-            int candidates, double guidance) {
-        matgraph::GenerateResult r = gen(image, n, model, seed, resolution, top_p, attempts, batch, candidates, guidance);
+            int candidates, double guidance, double param_guidance) {
+        matgraph::GenerateResult r =
+            gen(image, n, model, seed, resolution, top_p, attempts, batch, candidates, guidance, param_guidance);
         py::list mats;
         for (auto& g : r.materials) {
           py::dict d;
@@ -245,6 +251,7 @@ void bind_models(py::module_& m) {
       py::arg("image") = py::none(), py::kw_only(), py::arg("n") = 30, py::arg("model") = py::none(), py::arg("seed") = 0,
       py::arg("resolution") = 256, py::arg("top_p") = 0.9, py::arg("attempts") = 0, py::arg("batch") = 32, py::arg("candidates") = 0,
       py::arg("guidance") = matgraph::GenerateOptions{}.guidance,
+      py::arg("param_guidance") = matgraph::GenerateOptions{}.param_guidance,
       "Like generate, with every material's maps, render and descriptor distance, and the sampling counts.");
   m.def("check_generated", [](const matgraph::Graph& g, int res) { py::gil_scoped_release nogil; return matgraph::check_generated(g, res); },
         py::arg("graph"), py::arg("resolution") = 128,

@@ -24,6 +24,7 @@ struct GenerateArgs {
   std::uint64_t seed = 0;
   double top_p = 0.9;
   double guidance = matgraph::GenerateOptions{}.guidance;
+  double param_guidance = matgraph::GenerateOptions{}.param_guidance;
   bool quiet = false;
 };
 
@@ -38,8 +39,12 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("--seed", a->seed, "Random seed (same seed, same graphs)")->capture_default_str();
   cmd->add_option("--res", a->res, "Resolution of the maps and renders")->check(CLI::IsMember({16, 32, 64, 128, 256, 512, 1024, 2048}))->capture_default_str();
   cmd->add_option("--top-p", a->top_p, "Nucleus sampling threshold")->check(CLI::Range(0.01, 1.0))->capture_default_str();
-  cmd->add_option("--guidance", a->guidance, "Classifier-free guidance weight with --image (1: plain conditional)")
+  cmd->add_option("--guidance", a->guidance, "Classifier-free guidance of the structure with --image (1: plain conditional)")
       ->check(CLI::Range(0.0, 20.0))
+      ->capture_default_str();
+  cmd->add_option("--param-guidance", a->param_guidance,
+                  "Classifier-free guidance of the parameters with --image (doubles their cost; negative: --guidance)")
+      ->check(CLI::Range(-1.0, 20.0))
       ->capture_default_str();
   cmd->add_option("--candidates", a->candidates, "Usable graphs ranked to pick the N closest (default 2 N with --image, else N)")
       ->check(CLI::Range(0, 100000));
@@ -62,6 +67,7 @@ void add_generate_command(CLI::App& app) {
     o.rank_resolution = std::min(a->res, 128);
     o.top_p = a->top_p;
     o.guidance = a->guidance;
+    o.param_guidance = a->param_guidance;
     o.max_attempts = a->attempts;
     o.candidates = a->candidates;
     o.batch = a->batch;

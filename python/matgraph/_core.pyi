@@ -249,15 +249,16 @@ def sample(
     condition: Optional[torch.Tensor] = None, *, n: int = 30, model: ModelArg = None, seed: int = 0, top_p: float = 0.9,
     temperature: float = 1.0, batch: int = 32, prefix: Union[None, Graph, Sequence[Graph]] = None,
     keep: Literal["nodes", "structure", "all"] = "structure", guidance: float = 1.0,
+    param_guidance: float = 1.0,
 ) -> Tuple[List[Optional[Graph]], List[str]]: ...
 def generate(
     image: Union[None, StrPath, torch.Tensor] = None, *, n: int = 30, model: ModelArg = None, seed: int = 0,
     resolution: int = 256, top_p: float = 0.9, attempts: int = 0, batch: int = 32, candidates: int = 0,
-    guidance: float = ...,
+    guidance: float = ..., param_guidance: float = ...,
 ) -> List[Graph]: ...
 def generate_materials(
     image: Union[None, StrPath, torch.Tensor] = None, *, n: int = 30, model: ModelArg = None, seed: int = 0,
     resolution: int = 256, top_p: float = 0.9, attempts: int = 0, batch: int = 32, candidates: int = 0,
-    guidance: float = ...,
+    guidance: float = ..., param_guidance: float = ...,
 ) -> Dict[str, Any]: ...
 def check_generated(graph: Graph, resolution: int = 128) -> str: ...

@@ -270,8 +270,30 @@ TEST_CASE("classifier-free guidance changes conditional samples and keeps them v
   // Without a condition guidance has nothing to amplify: unconditional samples are unchanged.
   const auto u1 = sample_graphs(m, {}, o), u3 = sample_graphs(m, {}, w3);
   for (std::size_t i = 0; i < u1.size(); ++i) CHECK(u1[i].graph.to_json() == u3[i].graph.to_json());
+  // Parameter guidance alone: the structure is kept by a prefix, the values change.
+  SampleOptions p = o, pg = o;
+  p.prefixes = pg.prefixes = {prefix_of(graphs()[2], m.vocabulary(), PrefixKeep::Structure)};
+  pg.param_guidance = 3.0;
+  const auto sp = sample_graphs(m, cond, p), spg = sample_graphs(m, cond, pg);
+  int values_differ = 0;
+  for (std::size_t i = 0; i < sp.size(); ++i) {
+    REQUIRE(spg[i].ok);
+    CHECK(topology_id(spg[i].graph) == topology_id(graphs()[2]));
+    if (sp[i].sequences.params.tokens != spg[i].sequences.params.tokens) ++values_differ;
+  }
+  CHECK(values_differ > 0);
+  SampleOptions same = w3;
+  same.param_guidance = -1.0;  // follows guidance
+  const auto s3 = sample_graphs(m, cond, same);
+  SampleOptions both = w3;
+  both.param_guidance = 3.0;
+  const auto b3 = sample_graphs(m, cond, both);
+  for (std::size_t i = 0; i < s3.size(); ++i) CHECK(s3[i].graph.to_json() == b3[i].graph.to_json());
   SampleOptions bad = o;
   bad.guidance = -1.0;
+  CHECK_THROWS_AS(sample_graphs(m, cond, bad), Error);
+  bad = o;
+  bad.param_guidance = 25.0;
   CHECK_THROWS_AS(sample_graphs(m, cond, bad), Error);
 }
 

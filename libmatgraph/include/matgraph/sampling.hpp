@@ -49,11 +49,13 @@ struct SampleOptions {
   std::uint64_t seed = 0;
   double top_p = 0.9;        ///< nucleus: keep the most likely tokens up to this probability
   double temperature = 1.0;
-  /// Classifier-free guidance weight w (with a condition): every step's logits are
-  /// unconditional + w x (conditional - unconditional), so w > 1 follows the prompt more closely
-  /// (the models learned both through condition dropout); 1: plain conditional sampling, at half
-  /// the cost.
+  /// Classifier-free guidance weight w of the structure (node and edge) stages, with a condition:
+  /// every step's logits are unconditional + w x (conditional - unconditional), so w > 1 follows
+  /// the prompt more closely (the models learned both through condition dropout); 1: plain
+  /// conditional sampling. Cheap: the structure stages are a few percent of the sampling time.
   double guidance = 1.0;
+  /// The same for the parameter stage, where it doubles the cost; negative: `guidance`.
+  double param_guidance = 1.0;
   int batch = 32;            ///< samples decoded together
   /// One prefix for every sample, or one per sample (count entries); empty: none.
   std::vector<GraphPrefix> prefixes;
@@ -92,6 +94,7 @@ struct GenerateOptions {
   std::uint64_t seed = 0;
   double top_p = 0.9;
   double guidance = 1.0;        ///< classifier-free guidance with a prompt (SampleOptions::guidance)
+  double param_guidance = 1.0;  ///< SampleOptions::param_guidance
   int batch = 32;
   int resolution = 256;         ///< of the returned maps and renders
   int rank_resolution = 128;    ///< of the check and of the renders compared with the prompt

@@ -41,6 +41,7 @@ GenerateResult generate(const Model& m, const at::Tensor& image, const GenerateO
     so.batch = o.batch;
     so.top_p = o.top_p;
     so.guidance = o.guidance;
+    so.param_guidance = o.param_guidance;
     so.seed = o.seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(round);
     auto t0 = Clock::now();
     auto samples = sample_graphs(m, prompt, so);

@@ -214,7 +214,8 @@ void sample_params(const Model& m, const at::Tensor& cond, Batch& b, const Sampl
   }
   GraphTensors g = graph_tensors(ns, sl, es);
   DecodeState st = m.begin_params(cond, static_cast<std::int64_t>(b.size()), g.nodes, g.node_mask, g.adjacency, cap);
-  const bool guide = cond.defined() && o.guidance != 1.0;
+  const double w = o.param_guidance < 0.0 ? o.guidance : o.param_guidance;
+  const bool guide = cond.defined() && w != 1.0;
   DecodeState su = guide ? m.begin_params({}, static_cast<std::int64_t>(b.size()), g.nodes, g.node_mask, g.adjacency, cap)
                          : DecodeState{};
   std::vector<Next> next(b.size());
@@ -237,7 +238,7 @@ void sample_params(const Model& m, const at::Tensor& cond, Batch& b, const Sampl
     }
     if (!any) break;
     // (forced tokens still go through the network: they fill the key/value cache)
-    at::Tensor logits = guided(m.step_params(st, in), guide ? m.step_params(su, in) : at::Tensor(), o.guidance);
+    at::Tensor logits = guided(m.step_params(st, in), guide ? m.step_params(su, in) : at::Tensor(), w);
     for (std::size_t k = 0; k < b.size(); ++k) {
       if (cur[k].done) continue;
       Draft& d = *b[k];

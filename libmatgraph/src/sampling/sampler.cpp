@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <mutex>
 #include <thread>
 
@@ -22,6 +23,8 @@ std::vector<SampledGraph> sample_graphs(const Model& m, const at::Tensor& condit
   if (!(o.top_p > 0.0 && o.top_p <= 1.0)) throw Error("sample: top_p must be in (0, 1]");
   if (!(o.temperature > 0.0)) throw Error("sample: temperature must be positive");
   if (!(o.guidance >= 0.0 && o.guidance <= 20.0)) throw Error("sample: guidance must be in [0, 20]");
+  if (std::isnan(o.param_guidance) || o.param_guidance > 20.0)
+    throw Error("sample: param_guidance must be at most 20 (negative: the same as guidance)");
   if (!o.prefixes.empty() && o.prefixes.size() != 1 && static_cast<int>(o.prefixes.size()) != o.count)
     throw Error(fmt::format("sample: {} prefixes for {} samples (give one, or one per sample)", o.prefixes.size(), o.count));
   for (const GraphPrefix& p : o.prefixes)
