@@ -33,6 +33,9 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--param-epochs", a->param_epochs, "Epochs of the parameter model (default: --epochs)")->check(CLI::Range(0, 100000));
   cmd->add_option("--batch", a->o.batch, "Sequences per step")->check(CLI::Range(1, 4096))->capture_default_str();
   cmd->add_option("--lr", a->o.lr, "Peak AdamW learning rate (warm-up, cosine decay)")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--condition-lr-scale", a->o.condition_lr_scale, "Learning-rate multiplier of the condition MLPs")
+      ->check(CLI::Range(1e-6, 1000.0))
+      ->capture_default_str();
   cmd->add_option("--validations", a->o.validations_per_epoch, "Validations per epoch (the best is kept)")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();

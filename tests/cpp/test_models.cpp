@@ -365,6 +365,9 @@ TEST_CASE("training writes a model, a log and a curve, and resumes", "[models]")
   bad = o;
   bad.data = mgtest::temp_path("_no_data");
   CHECK_THROWS(train(bad));
+  bad = o;
+  bad.condition_lr_scale = 0.0;
+  CHECK_THROWS_AS(train(bad), Error);
   fs::remove_all(data);
   fs::remove_all(out);
 }

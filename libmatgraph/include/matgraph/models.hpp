@@ -193,6 +193,9 @@ struct TrainOptions {
   double lr = 1e-3;          ///< AdamW peak learning rate (warm-up, then cosine decay to 10 %)
   double weight_decay = 0.01;
   double clip = 1.0;         ///< gradient norm clip
+  /// Learning-rate multiplier of the condition MLPs ("*.cond.*" tensors), so that fine-tuning can
+  /// strengthen how much a part reads the prompt without disturbing the rest.
+  double condition_lr_scale = 1.0;
   /// Epochs per part where set (e.g. cheap node and edge models trained longer).
   std::map<ModelPart, int> part_epochs;
   /// Validation this many times per epoch (at least once, at its end).

@@ -40,6 +40,7 @@ struct AdamW {
       v.push_back(at::zeros_like(p));
     }
   }
+  std::vector<double> scale;  // per tensor learning-rate multiplier
   void step(double lr, double wd) {
     at::NoGradGuard ng;
     ++t;
@@ -51,8 +52,9 @@ struct AdamW {
       if (!g.defined()) continue;
       m[i].mul_(b1).add_(g, 1.0 - b1);
       v[i].mul_(b2).addcmul_(g, g, 1.0 - b2);
-      if (wd > 0 && p.dim() >= 2) p.mul_(1.0 - lr * wd);
-      p.addcdiv_(m[i], (v[i] / c2).sqrt_().add_(eps), -lr / c1);
+      const double l = lr * (i < scale.size() ? scale[i] : 1.0);
+      if (wd > 0 && p.dim() >= 2) p.mul_(1.0 - l * wd);
+      p.addcdiv_(m[i], (v[i] / c2).sqrt_().add_(eps), -l / c1);
     }
   }
 };
@@ -215,6 +217,7 @@ TrainReport train(const TrainOptions& o) {
   const auto t0 = Clock::now();
   if (o.data.empty()) throw Error("train: no dataset folder given");
   if (o.out.empty()) throw Error("train: no model folder given");
+  if (!(o.condition_lr_scale > 0) || o.condition_lr_scale > 1000) throw Error("train: condition_lr_scale must be in (0, 1000]");
   if (o.epochs < 1 || o.batch < 1 || !(o.lr > 0) || o.validations_per_epoch < 1)
     throw Error("train: epochs, batch, learning rate and validations per epoch must be positive");
   if (o.parts.empty()) throw Error("train: no model part chosen");
@@ -269,6 +272,10 @@ TrainReport train(const TrainOptions& o) {
     const auto tp = Clock::now();
     const int epochs = o.part_epochs.count(part) ? o.part_epochs.at(part) : o.epochs;
     AdamW opt(m.parameters(part));
+    for (const std::string& n : opt.names) {
+      const bool cond = n.rfind("cond.", 0) == 0 || n.find(".cond.") != std::string::npos;
+      opt.scale.push_back(cond ? o.condition_lr_scale : 1.0);
+    }
     SavedState st;
     if (o.resume) st = load_state(o.out, part, opt);
     TrainReport::Part pr;
