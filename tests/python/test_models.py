@@ -94,6 +94,8 @@ def test_bad_input(tmp_path, trained):
         matgraph.generate(n=1, model=42)
     with pytest.raises(matgraph.Error):
         matgraph.train(tmp_path / "none", tmp_path / "m")
+    with pytest.raises(matgraph.Error):
+        matgraph.train(tmp_path / "none", tmp_path / "m", condition_lr_scale=0.0)
 
 
 def test_default_model():
