@@ -18,6 +18,7 @@ import argparse
 import random
 
 import matgraph as mg
+from validation_prompts import validation_prompts
 
 
 def main() -> None:
@@ -31,18 +32,7 @@ def main() -> None:
     model = mg.Model.load(a.model) if a.model else mg.Model.default()
     train, val = mg.Dataset(a.dataset, "train"), mg.Dataset(a.dataset, "val")
     rng = random.Random(a.seed)
-    seen, prompts = {}, []
-    order = list(range(len(val)))
-    rng.shuffle(order)
-    for i in order:
-        s = val[i]
-        key = (s["base_id"], s["variant"])
-        if seen.get(key, 0) >= 3:
-            continue
-        seen[key] = seen.get(key, 0) + 1
-        prompts.append(s)
-        if len(prompts) >= a.prompts:
-            break
+    prompts = validation_prompts(val, a.prompts, 3, rng)
     tc = train.conditions()
 
     def best(graphs, q):

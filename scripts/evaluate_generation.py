@@ -25,6 +25,7 @@ import time
 import torch
 
 import matgraph
+from validation_prompts import validation_prompts
 
 
 def main() -> None:
@@ -50,18 +51,7 @@ def main() -> None:
     gkw = {} if a.guidance is None else {"guidance": a.guidance}
 
     # Prompts: up to --per-topology validation samples per (base graph, variant), at most --prompts.
-    seen, prompts = {}, []
-    order = list(range(len(val)))
-    rng.shuffle(order)
-    for i in order:
-        s = val[i]
-        key = (s["base_id"], s["variant"])
-        if seen.get(key, 0) >= a.per_topology:
-            continue
-        seen[key] = seen.get(key, 0) + 1
-        prompts.append(s)
-        if len(prompts) >= a.prompts:
-            break
+    prompts = validation_prompts(val, a.prompts, a.per_topology, rng)
 
     # Validity.
     if a.skip_validity:
