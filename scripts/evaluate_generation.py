@@ -6,8 +6,10 @@ matgraph.check_generated (validates; finite maps that are not all constant).
 Quality, on validation renders (topologies never trained on), one prompt per validation base graph
 and variant. Every candidate is compared with the prompt by the squared distance between texture
 descriptors of 128 px renders (the dataset's stored condition vectors are exactly that):
-  - generated: the best of 5 generated graphs (conditioned on the prompt's stored 64 px image,
-    rendered at 128 px and encoded),
+  - generated: the best of 5 generated graphs, conditioned on the validation render itself (the
+    prompt's graph rendered again at 128 px, which reproduces its stored condition exactly; the
+    dataset keeps only a 64 px thumbnail, whose descriptor is 1.3-2 away), each rendered at 128 px
+    and encoded,
   - random: the best of 5 random training samples,
   - retrieval: the nearest training sample of all (nearest-neighbour retrieval),
   - unconditional: the best of 5 unconditional samples,
@@ -52,6 +54,8 @@ def main() -> None:
 
     # Prompts: up to --per-topology validation samples per (base graph, variant), at most --prompts.
     prompts = validation_prompts(val, a.prompts, a.per_topology, rng)
+    for p in prompts:  # the 128 px validation render (the stored image is a 64 px thumbnail of it)
+        p["render"] = matgraph.render(matgraph.evaluate_batch([p["graph"]], res=128))[0]
 
     # Validity.
     if a.skip_validity:
@@ -61,7 +65,7 @@ def main() -> None:
     ok_u = sum(1 for g in graphs if g is not None and matgraph.check_generated(g, 64) == "")
     t_u = time.time() - t0
     reasons = [e for e in errors if e] + [matgraph.check_generated(g, 64) for g in graphs if g is not None]
-    conds = matgraph.encode(torch.stack([prompts[i % len(prompts)]["image"] for i in range(max(a.samples, 1))]))
+    conds = torch.stack([prompts[i % len(prompts)]["condition"] for i in range(max(a.samples, 1))])
     t0 = time.time()
     ok_c = 0
     for i in range(0, a.samples, 32):
@@ -92,7 +96,7 @@ def main() -> None:
         d_all = ((train_desc - q) ** 2).sum(1)
         rand = torch.tensor(rng.sample(range(len(pool)), max(5, a.ranked)))
         seed = a.seed + 1000 * j  # independent samples for every prompt
-        gen = dist(matgraph.generate_materials(p["image"], n=5, candidates=5, model=model, resolution=128, seed=seed,
+        gen = dist(matgraph.generate_materials(p["render"], n=5, candidates=5, model=model, resolution=128, seed=seed,
                                                attempts=15, top_p=a.top_p, **gkw))
         gen_u = dist(matgraph.generate_materials(None, n=5, model=model, resolution=128, seed=seed, attempts=15,
                                                  top_p=a.top_p))
@@ -104,7 +108,7 @@ def main() -> None:
             "retrieval_nearest": d_all.min().item(),
         }
         if a.ranked:
-            ranked = dist(matgraph.generate_materials(p["image"], n=5, candidates=a.ranked, model=model, resolution=128,
+            ranked = dist(matgraph.generate_materials(p["render"], n=5, candidates=a.ranked, model=model, resolution=128,
                                                       seed=seed + 1, attempts=3 * a.ranked, top_p=a.top_p, **gkw))
             row["generated_ranked_best_of_5"] = min(ranked) if ranked else None
             row["random_best_of_ranked"] = d_all[rand].min().item()

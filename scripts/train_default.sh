@@ -18,13 +18,17 @@ fi
 "$MG" dataset build --sources "$CORPUS" libmatgraph/data/base_graphs examples/graphs --out "$DS" \
   --variations 400 --res 128 --jobs 2
 # Validation is on topologies never trained on; its loss is lowest after about one epoch of the
-# node model and two of the edge model, so longer runs only keep that checkpoint.
-"$MG" train --data "$DS" --out "$MODEL" --model nodes --epochs 6 --batch 64 --validations 4
-"$MG" train --data "$DS" --out "$MODEL" --model edges --epochs 2 --batch 64 --validations 4
-# The parameter model is the expensive one (about 5-8 s per step here): one pass over a
-# 10,000-sample subset, then a second, continuing from it, over another 8,000 with smaller batches.
+# node model and two of the edge model. Generation, though, mostly rebuilds training topologies
+# for a prompt, and it gets closer to the prompt the better the models fit the training graphs
+# (docs/model-card.md, Quality), so every pass keeps its latest weights (--keep last).
+"$MG" train --data "$DS" --out "$MODEL" --model nodes --epochs 6 --batch 64 --validations 4 --keep last
+"$MG" train --data "$DS" --out "$MODEL" --model edges --epochs 2 --batch 64 --validations 4 --keep last
+"$MG" train --data "$DS" --out "$MODEL" --model edges --epochs 2 --batch 64 --validations 2 --keep last --seed 8
+# The parameter model is the expensive one (0.7 s per step of 16 on an idle machine): a pass over
+# a 10,000-sample subset, a second over another 8,000, then half an epoch of all of them.
 "$MG" train --data "$DS" --out "$MODEL" --model params --epochs 1 --batch 64 --validations 4 --max-samples 10000
 "$MG" train --data "$DS" --out "$MODEL" --model params --epochs 1 --batch 32 --validations 4 --max-samples 8000 --seed 1
+"$MG" train --data "$DS" --out "$MODEL" --model params --epochs 1 --batch 16 --validations 2 --keep last --max-steps 1253 --seed 8
 mkdir -p libmatgraph/data/models/default
 cp "$MODEL/config.json" "$MODEL/weights.safetensors" libmatgraph/data/models/default/
 echo "train_default: installed $MODEL as libmatgraph/data/models/default (rebuild to embed it)"

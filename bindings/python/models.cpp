@@ -65,7 +65,7 @@ void bind_models(py::module_& m) {
       [](const std::filesystem::path& data, const std::filesystem::path& out, const std::string& model, int epochs,
          std::optional<int> node_epochs, std::optional<int> edge_epochs, std::optional<int> param_epochs, int batch, double lr,
          bool resume, std::int64_t max_samples, std::uint64_t seed, int validations, py::object progress,
-         double condition_lr_scale) {
+         double condition_lr_scale, const std::string& keep, std::int64_t max_steps) {
         matgraph::TrainOptions o;
         o.data = data.string();
         o.out = out.string();
@@ -81,6 +81,9 @@ void bind_models(py::module_& m) {
         o.seed = seed;
         o.validations_per_epoch = validations;
         o.condition_lr_scale = condition_lr_scale;
+        if (keep != "best" && keep != "last") throw matgraph::Error("train: keep must be 'best' or 'last', got '" + keep + "'");
+        o.keep_best = keep == "best";
+        o.max_steps = max_steps;
         o.threads = matgraph::num_threads();
         o.command = "matgraph.train(...)";
         if (!progress.is_none())
@@ -129,9 +132,9 @@ void bind_models(py::module_& m) {
       py::arg("data"), py::arg("out"), py::kw_only(), py::arg("model") = "all", py::arg("epochs") = 4, py::arg("node_epochs") = py::none(),
       py::arg("edge_epochs") = py::none(), py::arg("param_epochs") = py::none(), py::arg("batch") = 64, py::arg("lr") = 1e-3,
       py::arg("resume") = false, py::arg("max_samples") = 0, py::arg("seed") = 0, py::arg("validations") = 2,
-      py::arg("progress") = py::none(), py::arg("condition_lr_scale") = 1.0,
+      py::arg("progress") = py::none(), py::arg("condition_lr_scale") = 1.0, py::arg("keep") = "best", py::arg("max_steps") = 0,
       "Trains 'nodes', 'edges', 'params' or 'all' on a dataset folder into a model folder (best validation\n"
-      "checkpoint, train_log.csv, loss.png). progress(dict) may return False to stop (resume=True continues).\n"
+      "checkpoint, or keep='last' for the latest; train_log.csv, loss.png). progress(dict) may return False to stop (resume=True continues).\n"
       "Returns a dict with one entry per part (losses, steps, seconds).");
 
   m.def(

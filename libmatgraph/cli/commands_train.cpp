@@ -15,6 +15,7 @@ namespace {
 struct TrainArgs {
   TrainOptions o;
   std::string model = "all";
+  std::string keep = "best";
   int node_epochs = 0, edge_epochs = 0, param_epochs = 0;
   bool quiet = false;
 };
@@ -36,10 +37,16 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--condition-lr-scale", a->o.condition_lr_scale, "Learning-rate multiplier of the condition MLPs")
       ->check(CLI::Range(1e-6, 1000.0))
       ->capture_default_str();
-  cmd->add_option("--validations", a->o.validations_per_epoch, "Validations per epoch (the best is kept)")
+  cmd->add_option("--keep", a->keep, "Weights kept at each validation: the lowest validation loss so far, or the latest")
+      ->check(CLI::IsMember({"best", "last"}))
+      ->capture_default_str();
+  cmd->add_option("--validations", a->o.validations_per_epoch, "Validations per epoch (the weights of --keep are saved)")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
   cmd->add_option("--max-samples", a->o.max_samples, "Train on a random subset of this many samples (0: all)")->capture_default_str();
+  cmd->add_option("--max-steps", a->o.max_steps, "Stop each part after this many steps, validating there (0: all epochs; the schedule still spans them)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--seed", a->o.seed, "Seed of initialisation, shuffling and condition dropout")->capture_default_str();
   cmd->add_flag("--resume", a->o.resume, "Continue the interrupted run saved in the model folder");
   cmd->add_flag("-q,--quiet", a->quiet, "No progress bar");
@@ -49,13 +56,17 @@ void add_train_command(CLI::App& app) {
     if (a->node_epochs) o.part_epochs[ModelPart::Nodes] = a->node_epochs;
     if (a->edge_epochs) o.part_epochs[ModelPart::Edges] = a->edge_epochs;
     if (a->param_epochs) o.part_epochs[ModelPart::Params] = a->param_epochs;
+    o.keep_best = a->keep == "best";
     o.threads = 0;
     o.command = "matgraph train --data " + o.data + " --out " + o.out + " --model " + a->model + fmt::format(" --epochs {}", o.epochs) +
                 (a->node_epochs ? fmt::format(" --node-epochs {}", a->node_epochs) : "") +
                 (a->edge_epochs ? fmt::format(" --edge-epochs {}", a->edge_epochs) : "") +
                 (a->param_epochs ? fmt::format(" --param-epochs {}", a->param_epochs) : "") +
                 fmt::format(" --batch {} --lr {} --validations {}", o.batch, o.lr, o.validations_per_epoch) +
-                (o.max_samples ? fmt::format(" --max-samples {}", o.max_samples) : "") + fmt::format(" --seed {}", o.seed);
+                (o.max_samples ? fmt::format(" --max-samples {}", o.max_samples) : "") +
+                (o.max_steps ? fmt::format(" --max-steps {}", o.max_steps) : "") +
+                (o.condition_lr_scale != 1.0 ? fmt::format(" --condition-lr-scale {}", o.condition_lr_scale) : "") +
+                (o.keep_best ? "" : " --keep last") + fmt::format(" --seed {}", o.seed);
     install_interrupt_handler();
     auto line = std::make_shared<ProgressLine>(a->quiet);
     o.progress = [line](const TrainProgress& p) {

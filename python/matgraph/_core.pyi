@@ -243,7 +243,7 @@ def train(
     data: StrPath, out: StrPath, *, model: str = "all", epochs: int = 4, node_epochs: Optional[int] = None,
     edge_epochs: Optional[int] = None, param_epochs: Optional[int] = None, batch: int = 64, lr: float = 1e-3,
     resume: bool = False, max_samples: int = 0, seed: int = 0, validations: int = 2,
-    progress: Optional[Callable[[Dict[str, Any]], Optional[bool]]] = None, condition_lr_scale: float = 1.0,
+    progress: Optional[Callable[[Dict[str, Any]], Optional[bool]]] = None, condition_lr_scale: float = 1.0, keep: str = "best", max_steps: int = 0,
 ) -> Dict[str, Any]: ...
 def sample(
     condition: Optional[torch.Tensor] = None, *, n: int = 30, model: ModelArg = None, seed: int = 0, top_p: float = 0.9,

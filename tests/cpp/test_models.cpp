@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "matgraph/matgraph.hpp"
 #include "support.hpp"
@@ -357,6 +358,22 @@ TEST_CASE("training writes a model, a log and a curve, and resumes", "[models]")
   so.count = 4;
   for (const auto& s : sample_graphs(m, {}, so))
     if (s.ok) CHECK_NOTHROW(validate(s.graph));
+  // Fine-tuning that keeps the latest weights: the saved parameter model is the one of the last
+  // validation (the end of the run), whatever its validation loss.
+  TrainOptions ft = o;
+  ft.resume = false;
+  ft.parts = {ModelPart::Params};
+  ft.keep_best = false;
+  ft.validations_per_epoch = 3;
+  ft.lr = 3e-3;
+  ft.epochs = 3;
+  ft.max_steps = 2;  // and a step budget: it stops there, validated and saved
+  TrainReport fr = train(ft);
+  REQUIRE(fr.parts.size() == 1);
+  CHECK(fr.parts[0].steps == 2);
+  const auto info = nlohmann::json::parse(Model::load(out.string()).training_info());
+  CHECK(info.at("parts").at("params").at("kept") == "last");
+  CHECK(info.at("parts").at("params").at("step").get<std::int64_t>() == fr.parts[0].steps);
   // The wrong encoder for the folder's model, and resuming nothing.
   TrainOptions bad = o;
   bad.resume = true;
@@ -367,6 +384,9 @@ TEST_CASE("training writes a model, a log and a curve, and resumes", "[models]")
   CHECK_THROWS(train(bad));
   bad = o;
   bad.condition_lr_scale = 0.0;
+  CHECK_THROWS_AS(train(bad), Error);
+  bad = o;
+  bad.max_steps = -1;
   CHECK_THROWS_AS(train(bad), Error);
   fs::remove_all(data);
   fs::remove_all(out);

@@ -96,6 +96,8 @@ def test_bad_input(tmp_path, trained):
         matgraph.train(tmp_path / "none", tmp_path / "m")
     with pytest.raises(matgraph.Error):
         matgraph.train(tmp_path / "none", tmp_path / "m", condition_lr_scale=0.0)
+    with pytest.raises(matgraph.Error, match="keep"):
+        matgraph.train(tmp_path / "none", tmp_path / "m", keep="newest")
 
 
 def test_default_model():

@@ -200,8 +200,16 @@ struct TrainOptions {
   std::map<ModelPart, int> part_epochs;
   /// Validation this many times per epoch (at least once, at its end).
   int validations_per_epoch = 2;
+  /// Which weights each validation keeps: true, those with the lowest validation loss so far
+  /// (validation is on unseen topologies); false, the latest (for fine-tuning runs judged by
+  /// sampling quality rather than by that loss). The log records both losses either way.
+  bool keep_best = true;
   bool resume = false;       ///< continue the run saved in out/train_state
   std::int64_t max_samples = 0;  ///< use at most this many training samples (0: all)
+  /// Stop each part after this many optimiser steps (0: run every epoch), validating and saving
+  /// there; the learning-rate schedule still spans all epochs, so a capped run is the start of
+  /// the full one (a time budget).
+  std::int64_t max_steps = 0;
   std::uint64_t seed = 0;
   int threads = 0;           ///< intra-op threads (0: every core)
   ModelConfig config;        ///< sizes of a new model (ignored when `out` already holds one)

@@ -218,6 +218,7 @@ TrainReport train(const TrainOptions& o) {
   if (o.data.empty()) throw Error("train: no dataset folder given");
   if (o.out.empty()) throw Error("train: no model folder given");
   if (!(o.condition_lr_scale > 0) || o.condition_lr_scale > 1000) throw Error("train: condition_lr_scale must be in (0, 1000]");
+  if (o.max_steps < 0) throw Error("train: max_steps must be 0 (no limit) or positive");
   if (o.epochs < 1 || o.batch < 1 || !(o.lr > 0) || o.validations_per_epoch < 1)
     throw Error("train: epochs, batch, learning rate and validations per epoch must be positive");
   if (o.parts.empty()) throw Error("train: no model part chosen");
@@ -309,12 +310,14 @@ TrainReport train(const TrainOptions& o) {
     double best = st.best, running = 0.0, last_val = -1.0;
     std::int64_t step = st.step, running_n = 0;
     const std::int64_t start = step;
-    bool stop = false;
+    bool stop = false, capped = false;
+    const std::int64_t stop_at = o.max_steps > 0 ? std::min(total, o.max_steps) : total;
+    if (step >= stop_at) capped = true;
     const auto params = m.parameters(part);
-    for (int epoch = st.epoch; epoch < epochs && !stop; ++epoch) {
+    for (int epoch = st.epoch; epoch < epochs && !stop && !capped; ++epoch) {
       const auto batches = batches_of(epoch);
       const std::int64_t n_batches = std::min<std::int64_t>(per_epoch, static_cast<std::int64_t>(batches.size()));
-      for (std::int64_t k = step - static_cast<std::int64_t>(epoch) * per_epoch; k < per_epoch && !stop; ++k) {
+      for (std::int64_t k = step - static_cast<std::int64_t>(epoch) * per_epoch; k < per_epoch && !stop && !capped; ++k) {
         // (a shorter epoch counts its missing steps as done)
         Batch b = k < n_batches ? make_batch(part, train_data, batches[static_cast<std::size_t>(k)], m.vocabulary(),
                                              m.config().condition_dropout, o.seed + static_cast<std::uint64_t>(step) * 31ULL)
@@ -342,14 +345,17 @@ TrainReport train(const TrainOptions& o) {
         }
         ++step;
         const std::int64_t in_epoch = step - static_cast<std::int64_t>(epoch) * per_epoch;
-        const bool check = std::find(checkpoints.begin(), checkpoints.end(), in_epoch) != checkpoints.end();
+        capped = step >= stop_at;
+        const bool check = capped || std::find(checkpoints.begin(), checkpoints.end(), in_epoch) != checkpoints.end();
         if (check) {
           last_val = validate(part, m, val_data, o.batch);
           const double crit = last_val >= 0 ? last_val : running;
-          if (best < 0 || crit < best) {
-            best = crit;
+          const bool improved = best < 0 || crit < best;
+          if (improved) best = crit;
+          if (improved || !o.keep_best) {
             m.set_trained(part, true);
-            info["parts"][to_string(part)] = {{"best_val_loss", best}, {"epoch", epoch + 1}, {"step", step},
+            info["parts"][to_string(part)] = {{"best_val_loss", best}, {"val_loss", last_val}, {"kept", o.keep_best ? "best" : "last"},
+                                              {"epoch", epoch + 1}, {"step", step},
                                               {"parameters", m.num_parameters(part)}};
             m.set_training_info(info.dump());
             m.save(o.out);
