@@ -310,14 +310,13 @@ TrainReport train(const TrainOptions& o) {
     double best = st.best, running = 0.0, last_val = -1.0;
     std::int64_t step = st.step, running_n = 0;
     const std::int64_t start = step;
-    bool stop = false, capped = false;
+    bool stop = false;
     const std::int64_t stop_at = o.max_steps > 0 ? std::min(total, o.max_steps) : total;
-    if (step >= stop_at) capped = true;
     const auto params = m.parameters(part);
-    for (int epoch = st.epoch; epoch < epochs && !stop && !capped; ++epoch) {
+    for (int epoch = st.epoch; epoch < epochs && step < stop_at && !stop; ++epoch) {
       const auto batches = batches_of(epoch);
       const std::int64_t n_batches = std::min<std::int64_t>(per_epoch, static_cast<std::int64_t>(batches.size()));
-      for (std::int64_t k = step - static_cast<std::int64_t>(epoch) * per_epoch; k < per_epoch && !stop && !capped; ++k) {
+      for (std::int64_t k = step - static_cast<std::int64_t>(epoch) * per_epoch; k < per_epoch && step < stop_at && !stop; ++k) {
         // (a shorter epoch counts its missing steps as done)
         Batch b = k < n_batches ? make_batch(part, train_data, batches[static_cast<std::size_t>(k)], m.vocabulary(),
                                              m.config().condition_dropout, o.seed + static_cast<std::uint64_t>(step) * 31ULL)
@@ -345,8 +344,7 @@ TrainReport train(const TrainOptions& o) {
         }
         ++step;
         const std::int64_t in_epoch = step - static_cast<std::int64_t>(epoch) * per_epoch;
-        capped = step >= stop_at;
-        const bool check = capped || std::find(checkpoints.begin(), checkpoints.end(), in_epoch) != checkpoints.end();
+        const bool check = step >= stop_at || std::find(checkpoints.begin(), checkpoints.end(), in_epoch) != checkpoints.end();
         if (check) {
           last_val = validate(part, m, val_data, o.batch);
           const double crit = last_val >= 0 ? last_val : running;
