@@ -24,11 +24,12 @@ fi
 "$MG" train --data "$DS" --out "$MODEL" --model nodes --epochs 6 --batch 64 --validations 4 --keep last
 "$MG" train --data "$DS" --out "$MODEL" --model edges --epochs 2 --batch 64 --validations 4 --keep last
 "$MG" train --data "$DS" --out "$MODEL" --model edges --epochs 2 --batch 64 --validations 2 --keep last --seed 8
+"$MG" train --data "$DS" --out "$MODEL" --model edges --epochs 2 --batch 64 --validations 2 --keep last --seed 9
 # The parameter model is the expensive one (0.7 s per step of 16 on an idle machine): a pass over
-# a 10,000-sample subset, a second over another 8,000, then half an epoch of all of them.
+# a 10,000-sample subset, a second over another 8,000, then an epoch of all of them.
 "$MG" train --data "$DS" --out "$MODEL" --model params --epochs 1 --batch 64 --validations 4 --max-samples 10000
 "$MG" train --data "$DS" --out "$MODEL" --model params --epochs 1 --batch 32 --validations 4 --max-samples 8000 --seed 1
-"$MG" train --data "$DS" --out "$MODEL" --model params --epochs 1 --batch 16 --validations 2 --keep last --max-steps 1253 --seed 8
+"$MG" train --data "$DS" --out "$MODEL" --model params --epochs 1 --batch 16 --validations 2 --keep last --seed 8
 mkdir -p libmatgraph/data/models/default
 cp "$MODEL/config.json" "$MODEL/weights.safetensors" libmatgraph/data/models/default/
 echo "train_default: installed $MODEL as libmatgraph/data/models/default (rebuild to embed it)"
