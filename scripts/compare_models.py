@@ -5,7 +5,9 @@ index, no retries), conditioned on the prompt's stored condition (the descriptor
 render); the best of them, by squared descriptor distance of its 128 px render to the prompt, is
 compared with the best of 5 random training samples and with the nearest training sample. The
 prompts and the random draws are those of evaluate_generation.py for the same --prompts,
---per-topology and --seed, so both scripts report the same random and retrieval figures.
+--per-topology and --seed when that runs with its defaults --ranked 0 and --train-pool 0 (its
+draws then are the same 5 per prompt from all training samples), so both scripts report the same
+random and retrieval figures.
 
     PYTHONPATH=build/python /usr/bin/python3 scripts/compare_models.py DATASET [MODEL ...]
         [--prompts 420] [--per-topology 30] [--seed 0] [--guidance W] [--out report.json]
