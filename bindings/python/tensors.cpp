@@ -230,22 +230,24 @@ void bind_tensors(py::module_& m, GraphClass& graph) {
   m.def(
       "save_material",
       [](const std::filesystem::path& dir, const py::dict& maps, py::object render, const std::string& ext,
-         const std::string& format, std::int64_t index) {
+         const std::string& format, std::int64_t index, py::object graph) {
         Maps mm = to_maps(maps);
         at::Tensor r = render.is_none() ? at::Tensor() : as_tensor(render, "render");
-        if (r.defined() && r.dim() == 3) r = r.unsqueeze(0);  // save_material picks batch item `index`
         const auto fmt = pixel_format(format);
+        const matgraph::Graph* g = graph.is_none() ? nullptr : &graph.cast<const matgraph::Graph&>();
         std::vector<std::string> written;
         {
           py::gil_scoped_release nogil;
-          written = matgraph::save_material(dir.string(), mm, r, ext, fmt, index);
+          written = g ? matgraph::save_material(dir.string(), *g, mm, r, ext, fmt, index)
+                      : matgraph::save_material(dir.string(), mm, r, ext, fmt, index);
         }
         return written;
       },
       py::arg("dir"), py::arg("maps"), py::arg("render") = py::none(), py::arg("ext") = "png",
-      py::arg("format") = "auto", py::arg("index") = 0,
+      py::arg("format") = "auto", py::arg("index") = 0, py::arg("graph") = py::none(),
       "Writes basecolor, normal, roughness, metallic (defaults where missing), height where present and\n"
-      "`render` if given to DIR/NAME.EXT, batch item `index`; returns the paths written.");
+      "`render` if given (3 x R x R or B x 3 x R x R) to DIR/NAME.EXT, batch item `index`, and `graph`\n"
+      "as DIR/graph.json if given (the folder every CLI command writes); returns the paths written.");
 
   m.def(
       "resize_image",

@@ -17,6 +17,18 @@ std::string accept_name(SlotAccept a) { return a == SlotAccept::Gray ? "gray" : 
 
 }  // namespace
 
+nlohmann::ordered_json write_contact_sheet(const std::string& path, const std::vector<at::Tensor>& images, int columns, int gap,
+                                           const std::vector<std::string>& labels, const std::vector<std::string>& shows) {
+  if (shows.size() != images.size()) throw Error(fmt::format("contact sheet: {} descriptions for {} images", shows.size(), images.size()));
+  std::vector<SheetTile> layout;
+  write_image(path, contact_sheet(images, columns, gap, labels, &layout));
+  nlohmann::ordered_json tiles = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < layout.size(); ++i)
+    tiles.push_back({{"label", labels.empty() ? "" : labels[i]}, {"shows", shows[i]}, {"x", layout[i].x}, {"y", layout[i].y},
+                     {"size", layout[i].size}});
+  return tiles;
+}
+
 void add_nodes_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("nodes", "List the node types of the registry");
   auto json = std::make_shared<bool>(false);
@@ -100,7 +112,7 @@ void add_render_command(CLI::App& app) {
     PixelFormat pf = o->format == "exr" ? PixelFormat::Float32
                      : (o->format == "png16" || o->format == "tif16") ? PixelFormat::UInt16
                                                                       : PixelFormat::UInt8;
-    auto files = save_material(o->out, maps, img, ext, pf);
+    auto files = save_material(o->out, g, maps, img, ext, pf);
     std::cout << fmt::format("rendered {} at {} px in {:.2f} s -> {}\n", o->graph, o->res, secs, o->out);
     for (const auto& f : files) std::cout << "  " << f << "\n";
   });

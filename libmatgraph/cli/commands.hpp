@@ -1,6 +1,11 @@
 #pragma once
 // The `matgraph` command-line tool: one function per subcommand, each registered on the CLI11 app.
+#include <ATen/core/Tensor.h>
 #include <CLI/CLI.hpp>
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "matgraph/graph.hpp"
 
@@ -32,5 +37,11 @@ void add_generate_command(CLI::App& app);
 /// Loads a graph from .json, or imports it from .sbs (strict unless lenient; the import report's
 /// substitutions are printed to stderr). Throws like Graph::load / load_sbs.
 Graph load_any_graph(const std::string& path, bool lenient);
+
+/// Writes a contact sheet of `images` (labelled) to `path` and returns, for the command's results
+/// file, where each tile is and what it shows: [{"label", "shows", "x", "y", "size"}, ...], where
+/// `shows` names the file the tile is a picture of (a material folder's render, a prompt, a .sbs).
+nlohmann::ordered_json write_contact_sheet(const std::string& path, const std::vector<at::Tensor>& images, int columns, int gap,
+                                           const std::vector<std::string>& labels, const std::vector<std::string>& shows);
 
 }  // namespace matgraph::cli

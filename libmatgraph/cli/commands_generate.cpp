@@ -92,27 +92,29 @@ void add_generate_command(CLI::App& app) {
     summary["sample_seconds"] = r.sample_seconds;
     summary["evaluate_seconds"] = r.evaluate_seconds;
     std::vector<at::Tensor> tiles;
-    std::vector<std::string> labels;
+    std::vector<std::string> labels, shows;
     if (prompt.defined()) {
       tiles.push_back(resize_image(prompt.narrow(0, 0, 3), a->res));
       labels.push_back("prompt");
+      shows.push_back(a->image);
     }
     for (std::size_t i = 0; i < r.materials.size(); ++i) {
       const GeneratedMaterial& g = r.materials[i];
       const std::string dir = (fs::path(a->out) / fmt::format("{:02d}", i + 1)).string();
-      save_material(dir, g.maps, g.render);
-      g.graph.save((fs::path(dir) / "graph.json").string());
+      save_material(dir, g.graph, g.maps, g.render);
       json e = {{"rank", i + 1}, {"folder", fmt::format("{:02d}", i + 1)}, {"sample", g.sample}, {"nodes", g.graph.nodes().size()}};
       if (g.distance >= 0) e["distance"] = g.distance;
       summary["materials"].push_back(e);
       tiles.push_back(g.render);
       labels.push_back(g.distance >= 0 ? fmt::format("#{} d={:.3g}", i + 1, g.distance) : fmt::format("#{}", i + 1));
+      shows.push_back(fmt::format("{:02d}/render.png", i + 1));
     }
     summary["invalid_reasons"] = r.invalid_reasons;
-    write_text_atomic((fs::path(a->out) / "results.json").string(), summary.dump(1) + "\n");
     if (!tiles.empty())
-      write_image((fs::path(a->out) / "contact_sheet.png").string(),
-                  contact_sheet(tiles, std::min<int>(6, static_cast<int>(tiles.size())), 4, labels));
+      summary["contact_sheet"] = {{"file", "contact_sheet.png"},
+                                  {"tiles", write_contact_sheet((fs::path(a->out) / "contact_sheet.png").string(), tiles,
+                                                                std::min<int>(6, static_cast<int>(tiles.size())), 4, labels, shows)}};
+    write_text_atomic((fs::path(a->out) / "results.json").string(), summary.dump(1) + "\n");
     std::cout << fmt::format("{} materials in {} (the closest of {} usable; {} sampled, {} invalid: {:.0f}% valid); sampling {:.2f} s "
                              "({:.3f} s per graph), evaluation and ranking {:.2f} s\ncontact sheet: {}\n",
                              r.materials.size(), a->out, r.candidates, r.sampled, r.invalid,

@@ -92,17 +92,13 @@ void add_optimize_command(CLI::App& app) {
     eo.resolution = save_res;
     Maps after = Evaluator(r.graph).evaluate(eo);
     at::Tensor after_img = render(after);
-    std::error_code ec;
-    fs::create_directories(o->out, ec);
-    if (ec) throw IoError(fmt::format("cannot create directory '{}': {}", o->out, ec.message()));
-    r.graph.save((fs::path(o->out) / "graph.json").string());
-    auto files = save_material(o->out, after, after_img);
+    auto files = save_material(o->out, r.graph, after, after_img);
     at::Tensor before_img = render(Evaluator(g).evaluate(eo));
-    at::Tensor sheet = contact_sheet({prepare_target(target, save_res), before_img, after_img}, 3, 4,
-                                     {"target", fmt::format("before ({:.4g})", r.initial_loss),
-                                      fmt::format("after ({:.4g})", r.best_loss)});
     const std::string cmp = (fs::path(o->out) / "comparison.png").string();
-    write_image(cmp, sheet);
+    const nlohmann::ordered_json sheet_tiles =
+        write_contact_sheet(cmp, {prepare_target(target, save_res), before_img, after_img}, 3, 4,
+                            {"target", fmt::format("before ({:.4g})", r.initial_loss), fmt::format("after ({:.4g})", r.best_loss)},
+                            {o->target, o->graph, "render.png"});
     const std::string curve = (fs::path(o->out) / "loss.png").string();
     write_image(curve, line_plot({{o->loss + " loss", r.losses}}, "loss per step", /*log_y=*/true));
     {
@@ -114,13 +110,14 @@ void add_optimize_command(CLI::App& app) {
     nlohmann::json rep = {{"graph", o->graph},         {"target", o->target},       {"loss", o->loss},
                           {"resolution", o->res},      {"steps", r.steps},          {"initial_loss", r.initial_loss},
                           {"best_loss", r.best_loss},  {"best_step", r.best_step},  {"early_stopped", r.early_stopped},
-                          {"seconds", r.seconds},      {"parameters", r.parameters}, {"search", r.search_log}};
+                          {"seconds", r.seconds},      {"parameters", r.parameters}, {"search", r.search_log},
+                          {"comparison", {{"file", "comparison.png"}, {"resolution", save_res}, {"tiles", sheet_tiles}}}};
     std::ofstream(fs::path(o->out) / "report.json") << rep.dump(2) << "\n";
     std::cout << fmt::format("optimized {} against {}: loss {:.5g} -> {:.5g} ({:.1f}x) in {} steps, {:.1f} s -> {}\n", o->graph,
                              o->target, r.initial_loss, r.best_loss, r.best_loss > 0 ? r.initial_loss / r.best_loss : 0.0,
                              r.steps, r.seconds, o->out);
     for (const auto& s : r.search_log) std::cout << "  search " << s << "\n";
-    std::cout << "  " << (fs::path(o->out) / "graph.json").string() << "\n  " << cmp << "\n  " << curve << "\n";
+    std::cout << "  " << cmp << "\n  " << curve << "\n";
     for (const auto& f : files) std::cout << "  " << f << "\n";
   });
 }

@@ -107,7 +107,7 @@ void add_corpus_command(CLI::App& app) {
     };
     std::vector<Row> rows;
     std::vector<at::Tensor> renders;
-    std::vector<std::string> labels;
+    std::vector<std::string> labels, shows;
     std::map<std::string, int> missing_count;
     auto t_all = std::chrono::steady_clock::now();
     for (const auto& f : files) {
@@ -136,6 +136,7 @@ void add_corpus_command(CLI::App& app) {
         write_image((fs::path(o->out) / "renders" / (row.name + ".png")).string(), img);
         renders.push_back(img);
         labels.push_back(fmt::format("{}{}", row.name, row.strict ? "" : " (lenient)"));
+        shows.push_back(f.string());
         row.rendered = true;
         row.status = row.strict ? "strict" : "lenient";
       } catch (const std::exception& e) {
@@ -179,8 +180,11 @@ void add_corpus_command(CLI::App& app) {
     for (const auto& r : rows)
       js["graphs"].push_back({{"name", r.name}, {"status", r.status}, {"nodes", r.nodes}, {"strict", r.strict},
                               {"missing", r.missing}, {"substitutions", r.substitutions}, {"error", r.error}});
+    if (!renders.empty())
+      js["contact_sheet"] = {{"file", "contact_sheet.png"},
+                             {"resolution", o->res},
+                             {"tiles", write_contact_sheet((fs::path(o->out) / "contact_sheet.png").string(), renders, 8, 6, labels, shows)}};
     std::ofstream(fs::path(o->out) / "report.json") << js.dump(2) << "\n";
-    if (!renders.empty()) write_image((fs::path(o->out) / "contact_sheet.png").string(), contact_sheet(renders, 8, 6, labels));
     std::cout << fmt::format("{} files: {} parse, {} strict imports, {} rendered -> {}/report.md\n", rows.size(), parsed,
                              strict, rendered, o->out);
   });

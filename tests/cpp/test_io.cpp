@@ -68,6 +68,48 @@ TEST_CASE("save_material writes every map and the render", "[io]") {
   for (const auto& f : files) CHECK(read_image(f).size(1) == 32);
 }
 
+TEST_CASE("save_material writes a single render (3 x R x R) in colour, as the batched one", "[io]") {
+  // The bug behind `generate` writing grey renders: a 3 x R x R render was indexed as a batch,
+  // so its red channel was written as a 1-channel image.
+  EvalOptions o;
+  o.resolution = 32;
+  Maps m = evaluate(mgtest::example("rusted_metal"), o);
+  const at::Tensor img = render(m);  // 1 x 3 x 32 x 32
+  const std::string single = mgtest::temp_path("-single"), batched = mgtest::temp_path("-batched");
+  save_material(single, m, img[0]);
+  save_material(batched, m, img);
+  const at::Tensor a = read_image(single + "/render.png"), b = read_image(batched + "/render.png");
+  REQUIRE(a.sizes() == at::IntArrayRef({3, 32, 32}));
+  CHECK(at::equal(a, b));
+  CHECK((a - img[0]).abs().max().item<double>() <= 0.5 / 255 + 1e-6);
+  CHECK((a[0] - a[2]).abs().max().item<double>() > 0.01);  // a colour render, not grey
+}
+
+TEST_CASE("save_material refuses a render that is not the maps' colour image", "[io]") {
+  EvalOptions o;
+  o.resolution = 32;
+  Maps m = evaluate(mgtest::example("marble"), o);
+  const at::Tensor img = render(m);
+  const std::string dir = mgtest::temp_path("-refused");
+  CHECK_THROWS_WITH(save_material(dir, m, img[0][0].unsqueeze(0)), Catch::Contains("render must be"));  // 1 channel
+  CHECK_THROWS_WITH(save_material(dir, m, resize_image(img, 16)), Catch::Contains("render must be"));    // other size
+  CHECK_THROWS_WITH(save_material(dir, m, img.repeat({2, 1, 1, 1})), Catch::Contains("render must be"));  // other batch
+  CHECK_THROWS_WITH(save_material(dir, m, img, "png", PixelFormat::Auto, 1), Catch::Contains("batch item 1"));
+}
+
+TEST_CASE("save_material with a graph writes the whole material folder", "[io]") {
+  const Graph g = mgtest::example("tiles");
+  EvalOptions o;
+  o.resolution = 32;
+  Maps m = evaluate(g, o);
+  const std::string dir = mgtest::temp_path("-folder");
+  auto files = save_material(dir, g, m, render(m));
+  REQUIRE(files.front() == dir + "/graph.json");
+  const Graph back = Graph::load(files.front());
+  CHECK(back.nodes().size() == g.nodes().size());
+  CHECK(at::allclose(render(evaluate(back, o)), render(m)));
+}
+
 TEST_CASE("contact sheets and resizing", "[io]") {
   at::Tensor a = at::zeros({3, 32, 32}), b = at::ones({1, 16, 16});
   at::Tensor sheet = contact_sheet({a, b, a}, 2, 4);
@@ -75,6 +117,30 @@ TEST_CASE("contact sheets and resizing", "[io]") {
   CHECK(sheet.size(1) == 2 * 32 + 3 * 4);
   CHECK(sheet.size(2) == 2 * 32 + 3 * 4);
   CHECK(resize_image(a, 8).size(2) == 8);
+}
+
+TEST_CASE("a contact sheet puts every image where its layout says", "[io]") {
+  std::vector<at::Tensor> images;
+  for (int i = 0; i < 7; ++i) images.push_back(at::rand({3, 24, 24}));
+  for (bool labelled : {false, true}) {
+    std::vector<std::string> labels;
+    if (labelled)
+      for (int i = 0; i < 7; ++i) labels.push_back("tile " + std::to_string(i));
+    std::vector<SheetTile> layout;
+    const at::Tensor sheet = contact_sheet(images, 3, 5, labels, &layout);
+    REQUIRE(layout.size() == 7);
+    CHECK(layout[4].x == 5 + 29);
+    CHECK(layout[4].y > layout[0].y);
+    for (std::size_t i = 0; i < 7; ++i) {
+      INFO("tile " << i << (labelled ? " labelled" : ""));
+      REQUIRE(layout[i].size == 24);
+      const at::Tensor tile = sheet.narrow(1, layout[i].y, 24).narrow(2, layout[i].x, 24);
+      CHECK(at::allclose(tile, images[i]));
+    }
+    const std::vector<SheetTile> again = contact_sheet_layout(7, 24, 3, 5, labelled);
+    CHECK(again.back().y == layout.back().y);
+  }
+  CHECK_THROWS_AS(contact_sheet_layout(0, 24, 3, 5, false), Error);
 }
 
 namespace {

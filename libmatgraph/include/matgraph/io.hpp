@@ -32,19 +32,40 @@ MATGRAPH_API void write_image(const std::string& path, const at::Tensor& image, 
 /// Resizes C x H x W or B x C x H x W to size x size (area filter when shrinking, bilinear when growing).
 MATGRAPH_API at::Tensor resize_image(const at::Tensor& image, std::int64_t size);
 
+/// Where contact_sheet puts one tile: its top-left corner and its side, in pixels of the sheet.
+struct SheetTile {
+  std::int64_t x = 0, y = 0, size = 0;
+};
+
+/// The tile rectangles of a contact sheet of `count` tiles of side `tile_size` (the largest image's
+/// height), `columns` per row, `gap` pixels apart, with or without labels: the layout contact_sheet
+/// draws, so that a caller can record which tile shows what. Error if count or tile_size < 1.
+MATGRAPH_API std::vector<SheetTile> contact_sheet_layout(std::int64_t count, std::int64_t tile_size, int columns, int gap,
+                                                         bool labelled);
+
 /// Tiles images (B x C x H x W, C = 1 or 3) into one 3 x H' x W' contact sheet, `columns` per row.
 /// With labels (one per image), each tile gets its label written below it (DejaVu Sans from
 /// fonts-dejavu-core, or the TrueType file in MATGRAPH_FONT; without a font the labels are left
-/// out and a warning is logged).
+/// out and a warning is logged). Tiles are as large as the largest image; `layout`, if given, receives
+/// where each image's tile is (contact_sheet_layout), for a results file that says which tile shows what.
 MATGRAPH_API at::Tensor contact_sheet(const std::vector<at::Tensor>& images, int columns, int gap = 4,
-                                      const std::vector<std::string>& labels = {});
+                                      const std::vector<std::string>& labels = {}, std::vector<SheetTile>* layout = nullptr);
 
 /// Writes a material to `dir` (created if needed): basecolor, normal, roughness, metallic (defaults
 /// where missing), height where present, and `render` if defined, as NAME.EXT; batch item `index`.
-/// Returns the paths written. IoError on failure.
+/// `render` is 3 x R x R (one image) or B x 3 x R x R (the batch of the maps, or 1) at the maps'
+/// resolution R. Returns the paths written. IoError on failure or on a render of another shape
+/// (a 1-channel or wrongly sized render is refused, never written as something else).
 MATGRAPH_API std::vector<std::string> save_material(const std::string& dir, const Maps& maps, const at::Tensor& render,
                                                     const std::string& ext = "png", PixelFormat fmt = PixelFormat::Auto,
                                                     std::int64_t index = 0);
+
+/// Writes a whole material folder: `graph` as graph.json, then everything the overload above writes.
+/// Every command that writes a material (render, generate, optimize, ...) writes it through this one
+/// function, so the folders cannot drift apart. Returns the paths written (graph.json first).
+MATGRAPH_API std::vector<std::string> save_material(const std::string& dir, const Graph& graph, const Maps& maps,
+                                                    const at::Tensor& render, const std::string& ext = "png",
+                                                    PixelFormat fmt = PixelFormat::Auto, std::int64_t index = 0);
 
 /// The contents of a safetensors file (https://huggingface.co/docs/safetensors): named tensors
 /// and the string metadata of the header's `__metadata__` entry.

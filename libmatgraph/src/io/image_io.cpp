@@ -99,7 +99,27 @@ at::Tensor resize_image(const at::Tensor& image, std::int64_t size) {
   return batched ? y : y[0];
 }
 
-at::Tensor contact_sheet(const std::vector<at::Tensor>& images, int columns, int gap, const std::vector<std::string>& labels) {
+namespace {
+
+int sheet_text_size(std::int64_t tile_size) { return static_cast<int>(std::clamp<std::int64_t>(tile_size / 12, 10, 18)); }
+
+}  // namespace
+
+std::vector<SheetTile> contact_sheet_layout(std::int64_t count, std::int64_t tile_size, int columns, int gap, bool labelled) {
+  if (count < 1 || tile_size < 1)
+    throw Error(fmt::format("contact_sheet_layout: {} tiles of {} px (need at least one tile of 1 px)", count, tile_size));
+  if (gap < 0) throw Error(fmt::format("contact_sheet_layout: negative gap {}", gap));
+  const std::int64_t cols = std::max<std::int64_t>(1, std::min<std::int64_t>(columns, count));
+  const std::int64_t label_h = labelled ? sheet_text_size(tile_size) + 8 : 0;
+  const std::int64_t cell_h = tile_size + label_h;
+  std::vector<SheetTile> tiles(static_cast<std::size_t>(count));
+  for (std::int64_t i = 0; i < count; ++i)
+    tiles[static_cast<std::size_t>(i)] = {gap + (i % cols) * (tile_size + gap), gap + (i / cols) * (cell_h + gap), tile_size};
+  return tiles;
+}
+
+at::Tensor contact_sheet(const std::vector<at::Tensor>& images, int columns, int gap, const std::vector<std::string>& labels,
+                         std::vector<SheetTile>* layout_out) {
   if (images.empty()) throw Error("contact_sheet: no images");
   if (!labels.empty() && labels.size() != images.size())
     throw Error(fmt::format("contact_sheet: {} labels for {} images", labels.size(), images.size()));
@@ -114,26 +134,28 @@ at::Tensor contact_sheet(const std::vector<at::Tensor>& images, int columns, int
     tiles.push_back(x);
   }
   const std::int64_t n = static_cast<std::int64_t>(tiles.size());
-  const std::int64_t cols = std::max<std::int64_t>(1, std::min<std::int64_t>(columns, n));
-  const std::int64_t rows = (n + cols - 1) / cols;
-  const int text_size = static_cast<int>(std::clamp<std::int64_t>(size / 12, 10, 18));
-  const std::int64_t label_h = labels.empty() ? 0 : text_size + 8;
-  const std::int64_t cell_h = size + label_h;
-  at::Tensor sheet = at::ones({3, rows * cell_h + (rows + 1) * gap, cols * size + (cols + 1) * gap}, at::kFloat);
+  const std::vector<SheetTile> layout = contact_sheet_layout(n, size, columns, gap, !labels.empty());
+  const int text_size = sheet_text_size(size);
+  std::int64_t width = 0, height = 0;
+  for (const SheetTile& t : layout) {
+    width = std::max(width, t.x + t.size + gap);
+    height = std::max(height, t.y + t.size + (labels.empty() ? 0 : text_size + 8) + gap);
+  }
+  at::Tensor sheet = at::ones({3, height, width}, at::kFloat);
   std::vector<std::tuple<int, int, std::string>> texts;
   for (std::int64_t i = 0; i < n; ++i) {
     at::Tensor t = resize_image(tiles[i], size);
-    std::int64_t r = i / cols, c = i % cols;
-    const std::int64_t y = gap + r * (cell_h + gap), x = gap + c * (size + gap);
-    sheet.narrow(1, y, size).narrow(2, x, size).copy_(t);
+    const SheetTile& box = layout[static_cast<std::size_t>(i)];
+    sheet.narrow(1, box.y, size).narrow(2, box.x, size).copy_(t);
     if (!labels.empty()) {
       std::string text = labels[i];
       const std::size_t max_chars = static_cast<std::size_t>(std::max<std::int64_t>(4, size * 2 / text_size));
       if (text.size() > max_chars) text = text.substr(0, max_chars - 2) + "..";
-      texts.emplace_back(static_cast<int>(x + 2), static_cast<int>(y + size + text_size + 2), text);
+      texts.emplace_back(static_cast<int>(box.x + 2), static_cast<int>(box.y + size + text_size + 2), text);
     }
   }
   if (!texts.empty()) io_detail::draw_text(sheet, texts, text_size, "contact sheet");
+  if (layout_out) *layout_out = layout;
   return sheet;
 }
 
@@ -143,12 +165,27 @@ at::Tensor contact_sheet(const std::vector<at::Tensor>& images, int columns, int
 
 namespace matgraph {
 
+namespace {
+
+// One batch item of a map or render: B x C x R x R gives item `index` (item 0 when B is 1),
+// an unbatched C x R x R is the image itself.
+at::Tensor batch_item(const at::Tensor& t, std::int64_t index) { return t.dim() == 3 ? t : t[t.size(0) == 1 ? 0 : index]; }
+
+void check_render(const at::Tensor& render, std::int64_t B, std::int64_t R) {
+  if (!render.defined()) return;
+  const bool single = render.dim() == 3 && render.size(0) == 3;
+  const bool batch = render.dim() == 4 && render.size(1) == 3 && (render.size(0) == 1 || render.size(0) == B);
+  if ((!single && !batch) || render.size(-1) != R || render.size(-2) != R)
+    throw IoError(fmt::format("save_material: the render must be 3 x {1} x {1} or {0} x 3 x {1} x {1} (the maps' batch and "
+                              "resolution), got {2}",
+                              B, R, fmt::join(render.sizes(), " x ")));
+}
+
+}  // namespace
+
 std::vector<std::string> save_material(const std::string& dir, const Maps& maps, const at::Tensor& render,
                                        const std::string& ext, PixelFormat fmt, std::int64_t index) {
   namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw IoError(fmt::format("cannot create directory '{}': {}", dir, ec.message()));
   std::int64_t R = -1, B = 1;
   for (const auto& u : Maps::usages()) {
     at::Tensor t = maps.get(u);
@@ -158,17 +195,32 @@ std::vector<std::string> save_material(const std::string& dir, const Maps& maps,
     }
   }
   if (R < 0) throw IoError("save_material: the material has no maps");
+  if (index < 0 || index >= B) throw IoError(fmt::format("save_material: batch item {} of a batch of {}", index, B));
+  check_render(render, B, R);
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw IoError(fmt::format("cannot create directory '{}': {}", dir, ec.message()));
   Maps full = maps.with_defaults(B, R);
   std::vector<std::string> written;
   auto put = [&](const std::string& name, const at::Tensor& t) {
     if (!t.defined()) return;
     std::string path = (fs::path(dir) / (name + "." + ext)).string();
-    write_image(path, t[t.size(0) == 1 ? 0 : index], fmt);
+    write_image(path, batch_item(t, index), fmt);
     written.push_back(path);
   };
   for (const auto& u : Maps::usages()) put(u, full.get(u));
   put("render", render);
   return written;
+}
+
+std::vector<std::string> save_material(const std::string& dir, const Graph& graph, const Maps& maps, const at::Tensor& render,
+                                       const std::string& ext, PixelFormat fmt, std::int64_t index) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> rest = save_material(dir, maps, render, ext, fmt, index);
+  const std::string path = (fs::path(dir) / "graph.json").string();
+  graph.save(path);
+  rest.insert(rest.begin(), path);
+  return rest;
 }
 
 }  // namespace matgraph
