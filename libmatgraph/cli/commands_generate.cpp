@@ -28,6 +28,88 @@ struct GenerateArgs {
   bool quiet = false;
 };
 
+GenerateOptions generate_options(const GenerateArgs& a) {
+  GenerateOptions o;
+  o.count = a.n;
+  o.seed = a.seed;
+  o.resolution = a.res;
+  o.rank_resolution = std::min(a.res, 128);
+  o.top_p = a.top_p;
+  o.guidance = a.guidance;
+  o.param_guidance = a.param_guidance;
+  o.max_attempts = a.attempts;
+  o.candidates = a.candidates;
+  o.batch = a.batch;
+  return o;
+}
+
+// Writes NN/ (the material folders, closest first), contact_sheet.png and results.json.
+void write_generated(const GenerateArgs& a, const GenerateResult& r, const at::Tensor& prompt) {
+  fs::create_directories(a.out);
+  json summary;
+  summary["prompt"] = a.image.empty() ? json(nullptr) : json(a.image);
+  summary["model"] = a.model.empty() ? "default" : a.model;
+  summary["seed"] = a.seed;
+  summary["sampled"] = r.sampled;
+  summary["invalid"] = r.invalid;
+  summary["candidates"] = r.candidates;
+  summary["sample_seconds"] = r.sample_seconds;
+  summary["evaluate_seconds"] = r.evaluate_seconds;
+  std::vector<at::Tensor> tiles;
+  std::vector<std::string> labels, shows;
+  if (prompt.defined()) {
+    tiles.push_back(resize_image(prompt.narrow(0, 0, 3), a.res));
+    labels.push_back("prompt");
+    shows.push_back(a.image);
+  }
+  for (std::size_t i = 0; i < r.materials.size(); ++i) {
+    const GeneratedMaterial& g = r.materials[i];
+    const std::string folder = fmt::format("{:02d}", i + 1);
+    save_material((fs::path(a.out) / folder).string(), g.graph, g.maps, g.render);
+    json e = {{"rank", i + 1}, {"folder", folder}, {"sample", g.sample}, {"nodes", g.graph.nodes().size()}};
+    if (g.distance >= 0) e["distance"] = g.distance;
+    summary["materials"].push_back(e);
+    tiles.push_back(g.render);
+    labels.push_back(g.distance >= 0 ? fmt::format("#{} d={:.3g}", i + 1, g.distance) : fmt::format("#{}", i + 1));
+    shows.push_back(folder + "/render.png");
+  }
+  summary["invalid_reasons"] = r.invalid_reasons;
+  if (!tiles.empty())
+    summary["contact_sheet"] = {{"file", "contact_sheet.png"},
+                                {"tiles", write_contact_sheet((fs::path(a.out) / "contact_sheet.png").string(), tiles,
+                                                              std::min<int>(6, static_cast<int>(tiles.size())), 4, labels, shows)}};
+  write_text_atomic((fs::path(a.out) / "results.json").string(), summary.dump(1) + "\n");
+}
+
+void run_generate(const GenerateArgs& a) {
+  std::unique_ptr<Model> own;
+  if (!a.model.empty()) own = std::make_unique<Model>(Model::load(a.model));
+  const Model& model = own ? *own : Model::default_model();
+  at::Tensor prompt;
+  if (!a.image.empty()) prompt = read_image(a.image);
+  install_interrupt_handler();
+  auto line = std::make_shared<ProgressLine>(a.quiet);
+  GenerateOptions o = generate_options(a);
+  const auto [wanted, total] = generate_budget(o, prompt.defined());
+  o.progress = [line, wanted = wanted, total = total](int valid, int sampled) {
+    line->show(fmt::format("generate {} {}/{} usable, {} sampled (at most {})", bar(static_cast<double>(valid) / wanted), valid, wanted,
+                           sampled, total),
+               true);
+    return !g_interrupted.load();
+  };
+  GenerateResult r = generate(model, prompt, o);
+  line->finish();
+  write_generated(a, r, prompt);
+  std::cout << fmt::format("{} materials in {} (the closest of {} usable; {} sampled, {} invalid: {:.0f}% valid); sampling {:.2f} s "
+                           "({:.3f} s per graph), evaluation and ranking {:.2f} s\ncontact sheet: {}\n",
+                           r.materials.size(), a.out, r.candidates, r.sampled, r.invalid,
+                           r.sampled ? 100.0 * (r.sampled - r.invalid) / r.sampled : 0.0, r.sample_seconds,
+                           r.sampled ? r.sample_seconds / r.sampled : 0.0, r.evaluate_seconds,
+                           (fs::path(a.out) / "contact_sheet.png").string());
+  if (static_cast<int>(r.materials.size()) < a.n)
+    throw Error(fmt::format("only {} of {} valid materials within {} samples (raise --attempts)", r.materials.size(), a.n, r.sampled));
+}
+
 }  // namespace
 
 void add_generate_command(CLI::App& app) {
@@ -52,78 +134,7 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("--batch", a->batch, "Graphs sampled together")->check(CLI::Range(1, 1024))->capture_default_str();
   cmd->add_option("-o,--out", a->out, "Output folder")->required();
   cmd->add_flag("-q,--quiet", a->quiet, "No progress line");
-  cmd->callback([a] {
-    std::unique_ptr<Model> own;
-    if (!a->model.empty()) own = std::make_unique<Model>(Model::load(a->model));
-    const Model& model = own ? *own : Model::default_model();
-    at::Tensor prompt;
-    if (!a->image.empty()) prompt = read_image(a->image);
-    install_interrupt_handler();
-    auto line = std::make_shared<ProgressLine>(a->quiet);
-    GenerateOptions o;
-    o.count = a->n;
-    o.seed = a->seed;
-    o.resolution = a->res;
-    o.rank_resolution = std::min(a->res, 128);
-    o.top_p = a->top_p;
-    o.guidance = a->guidance;
-    o.param_guidance = a->param_guidance;
-    o.max_attempts = a->attempts;
-    o.candidates = a->candidates;
-    o.batch = a->batch;
-    const auto budget = generate_budget(o, prompt.defined());
-    const int wanted = budget.first, total = budget.second;
-    o.progress = [line, wanted, total](int valid, int sampled) {
-      line->show(fmt::format("generate {} {}/{} usable, {} sampled (at most {})", bar(static_cast<double>(valid) / wanted), valid, wanted,
-                             sampled, total),
-                 true);
-      return !g_interrupted.load();
-    };
-    GenerateResult r = generate(model, prompt, o);
-    line->finish();
-    fs::create_directories(a->out);
-    json summary;
-    summary["prompt"] = a->image.empty() ? json(nullptr) : json(a->image);
-    summary["model"] = a->model.empty() ? "default" : a->model;
-    summary["seed"] = a->seed;
-    summary["sampled"] = r.sampled;
-    summary["invalid"] = r.invalid;
-    summary["candidates"] = r.candidates;
-    summary["sample_seconds"] = r.sample_seconds;
-    summary["evaluate_seconds"] = r.evaluate_seconds;
-    std::vector<at::Tensor> tiles;
-    std::vector<std::string> labels, shows;
-    if (prompt.defined()) {
-      tiles.push_back(resize_image(prompt.narrow(0, 0, 3), a->res));
-      labels.push_back("prompt");
-      shows.push_back(a->image);
-    }
-    for (std::size_t i = 0; i < r.materials.size(); ++i) {
-      const GeneratedMaterial& g = r.materials[i];
-      const std::string dir = (fs::path(a->out) / fmt::format("{:02d}", i + 1)).string();
-      save_material(dir, g.graph, g.maps, g.render);
-      json e = {{"rank", i + 1}, {"folder", fmt::format("{:02d}", i + 1)}, {"sample", g.sample}, {"nodes", g.graph.nodes().size()}};
-      if (g.distance >= 0) e["distance"] = g.distance;
-      summary["materials"].push_back(e);
-      tiles.push_back(g.render);
-      labels.push_back(g.distance >= 0 ? fmt::format("#{} d={:.3g}", i + 1, g.distance) : fmt::format("#{}", i + 1));
-      shows.push_back(fmt::format("{:02d}/render.png", i + 1));
-    }
-    summary["invalid_reasons"] = r.invalid_reasons;
-    if (!tiles.empty())
-      summary["contact_sheet"] = {{"file", "contact_sheet.png"},
-                                  {"tiles", write_contact_sheet((fs::path(a->out) / "contact_sheet.png").string(), tiles,
-                                                                std::min<int>(6, static_cast<int>(tiles.size())), 4, labels, shows)}};
-    write_text_atomic((fs::path(a->out) / "results.json").string(), summary.dump(1) + "\n");
-    std::cout << fmt::format("{} materials in {} (the closest of {} usable; {} sampled, {} invalid: {:.0f}% valid); sampling {:.2f} s "
-                             "({:.3f} s per graph), evaluation and ranking {:.2f} s\ncontact sheet: {}\n",
-                             r.materials.size(), a->out, r.candidates, r.sampled, r.invalid,
-                             r.sampled ? 100.0 * (r.sampled - r.invalid) / r.sampled : 0.0,
-                             r.sample_seconds, r.sampled ? r.sample_seconds / r.sampled : 0.0, r.evaluate_seconds,
-                             (fs::path(a->out) / "contact_sheet.png").string());
-    if (static_cast<int>(r.materials.size()) < a->n)
-      throw Error(fmt::format("only {} of {} valid materials within {} samples (raise --attempts)", r.materials.size(), a->n, r.sampled));
-  });
+  cmd->callback([a] { run_generate(*a); });
 }
 
 }  // namespace matgraph::cli
