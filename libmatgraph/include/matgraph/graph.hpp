@@ -117,10 +117,11 @@ struct MATGRAPH_API NodeType {
 };
 
 /// A set of node types by name. `Registry::global()` holds every built-in node; users may add
-/// their own types to it (or to a registry of their own) before loading graphs that use them.
+/// their own types to it (`Registry::global().add(make_my_node())`, or to a registry of their own)
+/// before loading graphs that use them.
 class MATGRAPH_API Registry {
  public:
-  /// The process-wide registry with all built-in nodes.
+  /// The process-wide registry with all built-in nodes (registered on the first call).
   static Registry& global();
   /// Adds a type; throws Error if the name is taken or the definition is inconsistent.
   void add(NodeType type);
@@ -134,11 +135,6 @@ class MATGRAPH_API Registry {
 
  private:
   std::map<std::string, NodeType> types_;
-};
-
-/// Registers a node type into Registry::global() at library load (one per node source file).
-struct MATGRAPH_API NodeRegistrar {
-  explicit NodeRegistrar(NodeType (*make)());
 };
 
 // ---------------------------------------------------------------------------------------------

@@ -6,6 +6,15 @@
 
 #include "matgraph/graph.hpp"
 
+/// Defines the registration function of a node source file, at namespace matgraph scope:
+///   MATGRAPH_REGISTER_NODES(<file name without .cpp>) { registry.add(make_my_node()); }
+/// Every file in MATGRAPH_NODE_SOURCES (libmatgraph/CMakeLists.txt) has exactly one; the build
+/// generates builtin_nodes.cpp, which calls them all once, from the first Registry::global().
+/// (No static registrar objects: a static library's linker would drop their object files.)
+#define MATGRAPH_REGISTER_NODES(file_id)                  \
+  void register_nodes_##file_id(Registry& registry);     \
+  void register_nodes_##file_id(Registry& registry)
+
 namespace matgraph::def {
 
 inline ParamDef real(std::string name, double dflt, double lo, double hi, std::string doc) {

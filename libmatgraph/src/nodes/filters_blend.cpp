@@ -76,7 +76,10 @@ NodeType make_blend() {
   return t;
 }
 
-NodeRegistrar reg_blend(&make_blend);
-
 }  // namespace
+
+MATGRAPH_REGISTER_NODES(filters_blend) {
+  registry.add(make_blend());
+}
+
 }  // namespace matgraph

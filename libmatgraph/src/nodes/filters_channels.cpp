@@ -38,7 +38,10 @@ NodeType make_shuffle() {
   return t;
 }
 
-NodeRegistrar reg_shuffle(&make_shuffle);
-
 }  // namespace
+
+MATGRAPH_REGISTER_NODES(filters_channels) {
+  registry.add(make_shuffle());
+}
+
 }  // namespace matgraph

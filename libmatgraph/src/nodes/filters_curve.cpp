@@ -103,8 +103,11 @@ NodeType make_dyngradient() {
   return t;
 }
 
-NodeRegistrar reg_curve(&make_curve);
-NodeRegistrar reg_dyngradient(&make_dyngradient);
-
 }  // namespace
+
+MATGRAPH_REGISTER_NODES(filters_curve) {
+  registry.add(make_curve());
+  registry.add(make_dyngradient());
+}
+
 }  // namespace matgraph

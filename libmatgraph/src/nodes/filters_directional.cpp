@@ -111,10 +111,13 @@ NodeType make_emboss() {
   return t;
 }
 
-NodeRegistrar reg_directionalwarp(&make_directionalwarp);
-NodeRegistrar reg_dirmotionblur(&make_dirmotionblur);
-NodeRegistrar reg_sharpen(&make_sharpen);
-NodeRegistrar reg_emboss(&make_emboss);
-
 }  // namespace
+
+MATGRAPH_REGISTER_NODES(filters_directional) {
+  registry.add(make_directionalwarp());
+  registry.add(make_dirmotionblur());
+  registry.add(make_sharpen());
+  registry.add(make_emboss());
+}
+
 }  // namespace matgraph

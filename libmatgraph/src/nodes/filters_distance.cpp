@@ -56,7 +56,10 @@ NodeType make_distance() {
   return t;
 }
 
-NodeRegistrar reg_distance(&make_distance);
-
 }  // namespace
+
+MATGRAPH_REGISTER_NODES(filters_distance) {
+  registry.add(make_distance());
+}
+
 }  // namespace matgraph

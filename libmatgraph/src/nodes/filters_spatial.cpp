@@ -120,10 +120,13 @@ NodeType make_normal() {
   return t;
 }
 
-NodeRegistrar reg_blur(&make_blur);
-NodeRegistrar reg_transformation(&make_transformation);
-NodeRegistrar reg_warp(&make_warp);
-NodeRegistrar reg_normal(&make_normal);
-
 }  // namespace
+
+MATGRAPH_REGISTER_NODES(filters_spatial) {
+  registry.add(make_blur());
+  registry.add(make_transformation());
+  registry.add(make_warp());
+  registry.add(make_normal());
+}
+
 }  // namespace matgraph

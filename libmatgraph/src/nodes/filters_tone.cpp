@@ -137,10 +137,13 @@ NodeType make_grayscale() {
   return t;
 }
 
-NodeRegistrar reg_levels(&make_levels);
-NodeRegistrar reg_hsl(&make_hsl);
-NodeRegistrar reg_gradient(&make_gradient_map);
-NodeRegistrar reg_grayscale(&make_grayscale);
-
 }  // namespace
+
+MATGRAPH_REGISTER_NODES(filters_tone) {
+  registry.add(make_levels());
+  registry.add(make_hsl());
+  registry.add(make_gradient_map());
+  registry.add(make_grayscale());
+}
+
 }  // namespace matgraph

@@ -68,7 +68,10 @@ NodeType make_fxmaps() {
   return t;
 }
 
-NodeRegistrar reg_fxmaps(&make_fxmaps);
-
 }  // namespace
+
+MATGRAPH_REGISTER_NODES(fxmaps) {
+  registry.add(make_fxmaps());
+}
+
 }  // namespace matgraph

@@ -40,7 +40,10 @@ NodeType make_voronoi() {
   return t;
 }
 
-NodeRegistrar reg_voronoi(&make_voronoi);
-
 }  // namespace
+
+MATGRAPH_REGISTER_NODES(generators_cells) {
+  registry.add(make_voronoi());
+}
+
 }  // namespace matgraph

@@ -79,8 +79,11 @@ NodeType make_fractal_sum() {
   return t;
 }
 
-NodeRegistrar reg_perlin(&make_perlin);
-NodeRegistrar reg_fractal(&make_fractal_sum);
-
 }  // namespace
+
+MATGRAPH_REGISTER_NODES(generators_noise) {
+  registry.add(make_perlin());
+  registry.add(make_fractal_sum());
+}
+
 }  // namespace matgraph

@@ -397,11 +397,14 @@ NodeType make_tile_generator_color() {
   return t;
 }
 
-NodeRegistrar reg_uniform(&make_uniform);
-NodeRegistrar reg_tile_generator_color(&make_tile_generator_color);
-NodeRegistrar reg_shape(&make_shape);
-NodeRegistrar reg_gradient_linear(&make_gradient_linear);
-NodeRegistrar reg_tile_generator(&make_tile_generator);
-
 }  // namespace
+
+MATGRAPH_REGISTER_NODES(generators_pattern) {
+  registry.add(make_uniform());
+  registry.add(make_tile_generator_color());
+  registry.add(make_shape());
+  registry.add(make_gradient_linear());
+  registry.add(make_tile_generator());
+}
+
 }  // namespace matgraph

@@ -402,18 +402,20 @@ NodeType make_tile_sampler() {
   return t;
 }
 
-NodeRegistrar reg_ts(&make_tile_sampler);
-
-NodeRegistrar reg_mesh(&make_mesh_1);
-NodeRegistrar reg_poly(&make_polygon_1);
-NodeRegistrar reg_w1(&make_weave_1);
-NodeRegistrar reg_w3(&make_weave_3);
-NodeRegistrar reg_wg(&make_weave_generator);
-NodeRegistrar reg_alv(&make_alveolus);
-NodeRegistrar reg_parq(&make_parquet_1);
-NodeRegistrar reg_creased(&make_creased);
-NodeRegistrar reg_dg(&make_dirt_gradient);
-NodeRegistrar reg_splat(&make_splatter_circular);
-
 }  // namespace
+
+MATGRAPH_REGISTER_NODES(lib_extras_patterns) {
+  registry.add(make_tile_sampler());
+  registry.add(make_mesh_1());
+  registry.add(make_polygon_1());
+  registry.add(make_weave_1());
+  registry.add(make_weave_3());
+  registry.add(make_weave_generator());
+  registry.add(make_alveolus());
+  registry.add(make_parquet_1());
+  registry.add(make_creased());
+  registry.add(make_dirt_gradient());
+  registry.add(make_splatter_circular());
+}
+
 }  // namespace matgraph

@@ -319,17 +319,20 @@ NodeType make_bevel() {
   return t;
 }
 
-NodeRegistrar reg_sg(&make_scratches_generator);
-NodeRegistrar reg_sgn(&make_scratches_generator_normal);
-NodeRegistrar reg_s1(&make_scratches_1);
-NodeRegistrar reg_s2(&make_scratches_2);
-NodeRegistrar reg_f1(&make_fur_1);
-NodeRegistrar reg_f2(&make_fur_2);
-NodeRegistrar reg_f3(&make_fur_3);
-NodeRegistrar reg_f4(&make_fur_4);
-NodeRegistrar reg_fb1(&make_fibers_1);
-NodeRegistrar reg_fb2(&make_fibers_2);
-NodeRegistrar reg_bevel(&make_bevel);
-
 }  // namespace
+
+MATGRAPH_REGISTER_NODES(lib_extras_strokes) {
+  registry.add(make_scratches_generator());
+  registry.add(make_scratches_generator_normal());
+  registry.add(make_scratches_1());
+  registry.add(make_scratches_2());
+  registry.add(make_fur_1());
+  registry.add(make_fur_2());
+  registry.add(make_fur_3());
+  registry.add(make_fur_4());
+  registry.add(make_fibers_1());
+  registry.add(make_fibers_2());
+  registry.add(make_bevel());
+}
+
 }  // namespace matgraph

@@ -210,18 +210,21 @@ NodeType make_invert_color() { return make_invert(true); }
 NodeType make_cl_gray() { return make_contrast_luminosity(false); }
 NodeType make_cl_color() { return make_contrast_luminosity(true); }
 
-NodeRegistrar reg_histogram_range(&make_histogram_range);
-NodeRegistrar reg_histogram_scan(&make_histogram_scan);
-NodeRegistrar reg_histogram_select(&make_histogram_select);
-NodeRegistrar reg_invert_gray(&make_invert_gray);
-NodeRegistrar reg_invert_color(&make_invert_color);
-NodeRegistrar reg_auto_levels(&make_auto_levels);
-NodeRegistrar reg_cl_gray(&make_cl_gray);
-NodeRegistrar reg_cl_color(&make_cl_color);
-NodeRegistrar reg_convert_to_srgb(&make_convert_to_srgb);
-NodeRegistrar reg_replace_color(&make_replace_color);
-NodeRegistrar reg_rgba_merge(&make_rgba_merge);
-NodeRegistrar reg_rgba_split(&make_rgba_split);
-
 }  // namespace
+
+MATGRAPH_REGISTER_NODES(lib_filters_adjust) {
+  registry.add(make_histogram_range());
+  registry.add(make_histogram_scan());
+  registry.add(make_histogram_select());
+  registry.add(make_invert_gray());
+  registry.add(make_invert_color());
+  registry.add(make_auto_levels());
+  registry.add(make_cl_gray());
+  registry.add(make_cl_color());
+  registry.add(make_convert_to_srgb());
+  registry.add(make_replace_color());
+  registry.add(make_rgba_merge());
+  registry.add(make_rgba_split());
+}
+
 }  // namespace matgraph

@@ -319,19 +319,22 @@ NodeType make_slope_blur_gray() { return make_slope_blur("slope_blur_grayscale",
 NodeType make_slope_blur_gray2() { return make_slope_blur("slope_blur_grayscale_2", false); }
 NodeType make_slope_blur_color() { return make_slope_blur("slope_blur", true); }
 
-NodeRegistrar reg_blur_hq_gray(&make_blur_hq_gray);
-NodeRegistrar reg_blur_hq_color(&make_blur_hq_color);
-NodeRegistrar reg_safe_transform_gray(&make_safe_transform_gray);
-NodeRegistrar reg_safe_transform_color(&make_safe_transform_color);
-NodeRegistrar reg_slope_blur_gray(&make_slope_blur_gray);
-NodeRegistrar reg_slope_blur_gray2(&make_slope_blur_gray2);
-NodeRegistrar reg_slope_blur_color(&make_slope_blur_color);
-NodeRegistrar reg_mosaic(&make_mosaic);
-NodeRegistrar reg_non_uniform_blur(&make_non_uniform_blur);
-NodeRegistrar reg_edge_detect(&make_edge_detect);
-NodeRegistrar reg_highpass(&make_highpass);
-NodeRegistrar reg_vector_warp(&make_vector_warp);
-NodeRegistrar reg_vector_morph(&make_vector_morph);
-
 }  // namespace
+
+MATGRAPH_REGISTER_NODES(lib_filters_spatial) {
+  registry.add(make_blur_hq_gray());
+  registry.add(make_blur_hq_color());
+  registry.add(make_safe_transform_gray());
+  registry.add(make_safe_transform_color());
+  registry.add(make_slope_blur_gray());
+  registry.add(make_slope_blur_gray2());
+  registry.add(make_slope_blur_color());
+  registry.add(make_mosaic());
+  registry.add(make_non_uniform_blur());
+  registry.add(make_edge_detect());
+  registry.add(make_highpass());
+  registry.add(make_vector_warp());
+  registry.add(make_vector_morph());
+}
+
 }  // namespace matgraph

@@ -145,8 +145,11 @@ NodeType make_photo() {
   return t;
 }
 
-NodeRegistrar reg_patch(&make_patch);
-NodeRegistrar reg_photo(&make_photo);
-
 }  // namespace
+
+MATGRAPH_REGISTER_NODES(lib_filters_tile) {
+  registry.add(make_patch());
+  registry.add(make_photo());
+}
+
 }  // namespace matgraph

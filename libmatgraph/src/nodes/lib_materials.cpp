@@ -53,7 +53,10 @@ NodeType make_pbr_base_material() {
   return t;
 }
 
-NodeRegistrar reg_pbr_base_material(&make_pbr_base_material);
-
 }  // namespace
+
+MATGRAPH_REGISTER_NODES(lib_materials) {
+  registry.add(make_pbr_base_material());
+}
+
 }  // namespace matgraph

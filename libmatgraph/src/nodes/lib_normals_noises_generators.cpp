@@ -266,23 +266,26 @@ NodeType make_gaussian_noise() {
   return t;
 }
 
-NodeRegistrar reg_clouds_1(&make_clouds_1);
-NodeRegistrar reg_clouds_2(&make_clouds_2);
-NodeRegistrar reg_clouds_3(&make_clouds_3);
-NodeRegistrar reg_perlin_1(&make_perlin_1);
-NodeRegistrar reg_perlin_2(&make_perlin_2);
-NodeRegistrar reg_moisture(&make_moisture);
-NodeRegistrar reg_plasma(&make_plasma);
-NodeRegistrar reg_fs1([] { return make_fractal_sum_n(1); });
-NodeRegistrar reg_fs2([] { return make_fractal_sum_n(2); });
-NodeRegistrar reg_fs3([] { return make_fractal_sum_n(3); });
-NodeRegistrar reg_fs4([] { return make_fractal_sum_n(4); });
-NodeRegistrar reg_perlin_zoom(&make_perlin_zoom);
-NodeRegistrar reg_fluid(&make_fluid);
-NodeRegistrar reg_white(&make_white_noise);
-NodeRegistrar reg_white_fast(&make_white_noise_fast);
-NodeRegistrar reg_blue_fast(&make_blue_noise_fast);
-NodeRegistrar reg_gaussian(&make_gaussian_noise);
-
 }  // namespace
+
+MATGRAPH_REGISTER_NODES(lib_normals_noises_generators) {
+  registry.add(make_clouds_1());
+  registry.add(make_clouds_2());
+  registry.add(make_clouds_3());
+  registry.add(make_perlin_1());
+  registry.add(make_perlin_2());
+  registry.add(make_moisture());
+  registry.add(make_plasma());
+  registry.add(make_fractal_sum_n(1));
+  registry.add(make_fractal_sum_n(2));
+  registry.add(make_fractal_sum_n(3));
+  registry.add(make_fractal_sum_n(4));
+  registry.add(make_perlin_zoom());
+  registry.add(make_fluid());
+  registry.add(make_white_noise());
+  registry.add(make_white_noise_fast());
+  registry.add(make_blue_noise_fast());
+  registry.add(make_gaussian_noise());
+}
+
 }  // namespace matgraph

@@ -346,17 +346,20 @@ NodeType make_metal_reflectance() {
   return t;
 }
 
-NodeRegistrar reg_hbao(&make_hbao);
-NodeRegistrar reg_ao2(&make_ambient_occlusion_2);
-NodeRegistrar reg_curvature(&make_curvature);
-NodeRegistrar reg_curvature_smooth(&make_curvature_smooth);
-NodeRegistrar reg_n2h(&make_normal_to_height);
-NodeRegistrar reg_ncombine(&make_normal_combine);
-NodeRegistrar reg_nblend(&make_normal_blend);
-NodeRegistrar reg_nnormalise(&make_normal_normalise);
-NodeRegistrar reg_ncolor(&make_normal_color);
-NodeRegistrar reg_bmr(&make_bmr_to_dsg);
-NodeRegistrar reg_metal(&make_metal_reflectance);
-
 }  // namespace
+
+MATGRAPH_REGISTER_NODES(lib_normals_noises_normals) {
+  registry.add(make_hbao());
+  registry.add(make_ambient_occlusion_2());
+  registry.add(make_curvature());
+  registry.add(make_curvature_smooth());
+  registry.add(make_normal_to_height());
+  registry.add(make_normal_combine());
+  registry.add(make_normal_blend());
+  registry.add(make_normal_normalise());
+  registry.add(make_normal_color());
+  registry.add(make_bmr_to_dsg());
+  registry.add(make_metal_reflectance());
+}
+
 }  // namespace matgraph

@@ -123,7 +123,10 @@ NodeType make_brick_generator() {
   return t;
 }
 
-NodeRegistrar reg_brick_generator(&make_brick_generator);
-
 }  // namespace
+
+MATGRAPH_REGISTER_NODES(lib_patterns_bricks) {
+  registry.add(make_brick_generator());
+}
+
 }  // namespace matgraph

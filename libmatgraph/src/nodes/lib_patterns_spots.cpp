@@ -223,15 +223,18 @@ NodeType make_gradient_linear_3() {
   return t;
 }
 
-NodeRegistrar reg_bnw1(&make_bnw_spots_1);
-NodeRegistrar reg_bnw2(&make_bnw_spots_2);
-NodeRegistrar reg_bnw3(&make_bnw_spots_3);
-NodeRegistrar reg_cells1(&make_cells_1);
-NodeRegistrar reg_cells2(&make_cells_2);
-NodeRegistrar reg_cells3(&make_cells_3);
-NodeRegistrar reg_cells4(&make_cells_4);
-NodeRegistrar reg_gl2(&make_gradient_linear_2);
-NodeRegistrar reg_gl3(&make_gradient_linear_3);
-
 }  // namespace
+
+MATGRAPH_REGISTER_NODES(lib_patterns_spots) {
+  registry.add(make_bnw_spots_1());
+  registry.add(make_bnw_spots_2());
+  registry.add(make_bnw_spots_3());
+  registry.add(make_cells_1());
+  registry.add(make_cells_2());
+  registry.add(make_cells_3());
+  registry.add(make_cells_4());
+  registry.add(make_gradient_linear_2());
+  registry.add(make_gradient_linear_3());
+}
+
 }  // namespace matgraph

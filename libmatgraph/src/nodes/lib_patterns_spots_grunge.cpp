@@ -126,12 +126,10 @@ const GrungePreset kGrunge[] = {
     {15, "soft smears", Style::Streaks, 4, 2, 0.6, 0.0},
 };
 
-struct GrungeRegistrar {
-  GrungeRegistrar() {
-    for (const auto& p : kGrunge) Registry::global().add(make_grunge(p));
-  }
-};
-GrungeRegistrar reg_grunge;
-
 }  // namespace
+
+MATGRAPH_REGISTER_NODES(lib_patterns_spots_grunge) {
+  for (const auto& p : kGrunge) registry.add(make_grunge(p));
+}
+
 }  // namespace matgraph

@@ -414,25 +414,28 @@ NodeType make_wood_fibers_2() {
                                            "matched in character only, not Substance's pattern.", 8, 0.0, 0.35, 2.0, 0.0);
 }
 
-NodeRegistrar reg_herb(&make_herb_1);
-NodeRegistrar reg_wf1(&make_wood_fibers_1);
-NodeRegistrar reg_wf2(&make_wood_fibers_2);
-NodeRegistrar reg_aniso(&make_anisotropic);
-NodeRegistrar reg_dn(&make_directionnal_noise);
-NodeRegistrar reg_vn(&make_vertical_noise);
-NodeRegistrar reg_dn4(&make_directional_noise_4);
-NodeRegistrar reg_d1(&make_dirt_1);
-NodeRegistrar reg_d2(&make_dirt_2);
-NodeRegistrar reg_d3(&make_dirt_3);
-NodeRegistrar reg_d4(&make_dirt_4);
-NodeRegistrar reg_d5(&make_dirt_5);
-NodeRegistrar reg_d6(&make_dirt_6);
-NodeRegistrar reg_c1(&make_crystal_1);
-NodeRegistrar reg_c2(&make_crystal_2);
-NodeRegistrar reg_g1(&make_gaussian_spots_1);
-NodeRegistrar reg_g2(&make_gaussian_spots_2);
-NodeRegistrar reg_ch(&make_checker_1);
-NodeRegistrar reg_st(&make_stripes);
-
 }  // namespace
+
+MATGRAPH_REGISTER_NODES(lib_patterns_spots_more) {
+  registry.add(make_herb_1());
+  registry.add(make_wood_fibers_1());
+  registry.add(make_wood_fibers_2());
+  registry.add(make_anisotropic());
+  registry.add(make_directionnal_noise());
+  registry.add(make_vertical_noise());
+  registry.add(make_directional_noise_4());
+  registry.add(make_dirt_1());
+  registry.add(make_dirt_2());
+  registry.add(make_dirt_3());
+  registry.add(make_dirt_4());
+  registry.add(make_dirt_5());
+  registry.add(make_dirt_6());
+  registry.add(make_crystal_1());
+  registry.add(make_crystal_2());
+  registry.add(make_gaussian_spots_1());
+  registry.add(make_gaussian_spots_2());
+  registry.add(make_checker_1());
+  registry.add(make_stripes());
+}
+
 }  // namespace matgraph

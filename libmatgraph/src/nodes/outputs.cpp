@@ -25,31 +25,32 @@ NodeType make_output(const std::string& usage, bool color, const std::string& do
   return t;
 }
 
-NodeRegistrar reg_basecolor([] { return make_output("basecolor", true, "Base colour (albedo) map, sRGB-encoded."); });
-NodeRegistrar reg_normal_out([] { return make_output("normal", true, "Tangent-space normal map, DirectX convention, in [0,1]."); });
-NodeRegistrar reg_roughness([] { return make_output("roughness", false, "Roughness map (GGX alpha = roughness^2)."); });
-NodeRegistrar reg_metallic([] { return make_output("metallic", false, "Metallic map: 0 dielectric, 1 metal."); });
-NodeRegistrar reg_height([] { return make_output("height", false, "Height map (optional, not used by the render)."); });
-
-// Outputs outside the PBR workflow, kept so that whole imported graphs evaluate (Maps::extra).
-#define MATGRAPH_EXTRA_OUTPUT(usage, what)                                                        \
-  NodeRegistrar reg_extra_##usage([] {                                                            \
-    return make_output(#usage, false, what " (not used by the PBR render; kept in Maps::extra).", true); \
-  });
-MATGRAPH_EXTRA_OUTPUT(ambientocclusion, "Ambient occlusion map")
-MATGRAPH_EXTRA_OUTPUT(diffuse, "Diffuse colour map of the specular/glossiness workflow")
-MATGRAPH_EXTRA_OUTPUT(specular, "Specular colour map of the specular/glossiness workflow")
-MATGRAPH_EXTRA_OUTPUT(glossiness, "Glossiness map of the specular/glossiness workflow")
-MATGRAPH_EXTRA_OUTPUT(opacity, "Opacity map")
-MATGRAPH_EXTRA_OUTPUT(specularlevel, "Specular level map")
-MATGRAPH_EXTRA_OUTPUT(displacement, "Displacement map")
-MATGRAPH_EXTRA_OUTPUT(emissive, "Emissive colour map")
-MATGRAPH_EXTRA_OUTPUT(transmissive, "Transmission map")
-MATGRAPH_EXTRA_OUTPUT(scattering, "Subsurface scattering map")
-MATGRAPH_EXTRA_OUTPUT(mask, "Mask map")
-MATGRAPH_EXTRA_OUTPUT(anisotropylevel, "Anisotropy level map")
-MATGRAPH_EXTRA_OUTPUT(anisotropyangle, "Anisotropy angle map")
-#undef MATGRAPH_EXTRA_OUTPUT
-
 }  // namespace
+
+MATGRAPH_REGISTER_NODES(outputs) {
+  registry.add(make_output("basecolor", true, "Base colour (albedo) map, sRGB-encoded."));
+  registry.add(make_output("normal", true, "Tangent-space normal map, DirectX convention, in [0,1]."));
+  registry.add(make_output("roughness", false, "Roughness map (GGX alpha = roughness^2)."));
+  registry.add(make_output("metallic", false, "Metallic map: 0 dielectric, 1 metal."));
+  registry.add(make_output("height", false, "Height map (optional, not used by the render)."));
+
+  // Outputs outside the PBR workflow, kept so that whole imported graphs evaluate (Maps::extra).
+#define MATGRAPH_EXTRA_OUTPUT(usage, what) \
+  registry.add(make_output(#usage, false, what " (not used by the PBR render; kept in Maps::extra).", true));
+  MATGRAPH_EXTRA_OUTPUT(ambientocclusion, "Ambient occlusion map")
+  MATGRAPH_EXTRA_OUTPUT(diffuse, "Diffuse colour map of the specular/glossiness workflow")
+  MATGRAPH_EXTRA_OUTPUT(specular, "Specular colour map of the specular/glossiness workflow")
+  MATGRAPH_EXTRA_OUTPUT(glossiness, "Glossiness map of the specular/glossiness workflow")
+  MATGRAPH_EXTRA_OUTPUT(opacity, "Opacity map")
+  MATGRAPH_EXTRA_OUTPUT(specularlevel, "Specular level map")
+  MATGRAPH_EXTRA_OUTPUT(displacement, "Displacement map")
+  MATGRAPH_EXTRA_OUTPUT(emissive, "Emissive colour map")
+  MATGRAPH_EXTRA_OUTPUT(transmissive, "Transmission map")
+  MATGRAPH_EXTRA_OUTPUT(scattering, "Subsurface scattering map")
+  MATGRAPH_EXTRA_OUTPUT(mask, "Mask map")
+  MATGRAPH_EXTRA_OUTPUT(anisotropylevel, "Anisotropy level map")
+  MATGRAPH_EXTRA_OUTPUT(anisotropyangle, "Anisotropy angle map")
+#undef MATGRAPH_EXTRA_OUTPUT
+}
+
 }  // namespace matgraph

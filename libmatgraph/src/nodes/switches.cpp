@@ -55,10 +55,13 @@ NodeType make_multi_switch(bool color) {
   return t;
 }
 
-NodeRegistrar reg_switch([] { return make_switch(true); });
-NodeRegistrar reg_switch_gray([] { return make_switch(false); });
-NodeRegistrar reg_multi_switch([] { return make_multi_switch(true); });
-NodeRegistrar reg_multi_switch_gray([] { return make_multi_switch(false); });
-
 }  // namespace
+
+MATGRAPH_REGISTER_NODES(switches) {
+  registry.add(make_switch(true));
+  registry.add(make_switch(false));
+  registry.add(make_multi_switch(true));
+  registry.add(make_multi_switch(false));
+}
+
 }  // namespace matgraph
