@@ -27,14 +27,18 @@
 #define MG_VERSION_MINOR 1
 #define MG_VERSION_PATCH 0
 
-/* MG_API marks the exported functions (the library is built with hidden visibility). */
-#if defined(_WIN32)
+/* MG_API marks the exported functions (the library is built with hidden visibility).
+   MG_STATIC: the static library (its CMake target defines it for consumers too);
+   MG_BUILDING_LIBRARY: building the shared library. */
+#if defined(MG_STATIC)
+#define MG_API
+#elif defined(_WIN32)
 #if defined(MG_BUILDING_LIBRARY)
 #define MG_API __declspec(dllexport)
 #else
 #define MG_API __declspec(dllimport)
 #endif
-#elif defined(MG_BUILDING_LIBRARY) && (defined(__GNUC__) || defined(__clang__))
+#elif defined(__GNUC__) || defined(__clang__)
 #define MG_API __attribute__((visibility("default")))
 #else
 #define MG_API

@@ -8,10 +8,21 @@
 
 #include "matgraph/version.hpp"
 
-#if defined(_WIN32)
+// MATGRAPH_API marks the library's public classes and functions (it is built with hidden visibility).
+// MATGRAPH_STATIC: the static library (its CMake target defines it for consumers too);
+// matgraph_EXPORTS: building the shared library (CMake's DEFINE_SYMBOL of the target `matgraph`).
+#if defined(MATGRAPH_STATIC)
+#define MATGRAPH_API
+#elif defined(_WIN32)
+#if defined(matgraph_EXPORTS)
 #define MATGRAPH_API __declspec(dllexport)
 #else
+#define MATGRAPH_API __declspec(dllimport)
+#endif
+#elif defined(__GNUC__) || defined(__clang__)
 #define MATGRAPH_API __attribute__((visibility("default")))
+#else
+#define MATGRAPH_API
 #endif
 
 namespace spdlog {
