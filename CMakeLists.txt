@@ -13,27 +13,28 @@ option(MATGRAPH_BUILD_EXAMPLES "Build the examples" ${MATGRAPH_TOP_LEVEL})
 option(MATGRAPH_BUILD_BENCH "Build the benchmarks" ${MATGRAPH_TOP_LEVEL})
 option(MATGRAPH_INSTALL "Generate the install target" ${MATGRAPH_TOP_LEVEL})
 
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+# Shared by default; a parent project's BUILD_SHARED_LIBS decides when it sets one (as fmt does).
+if(DEFINED BUILD_SHARED_LIBS)
+  set(_mg_shared_default ${BUILD_SHARED_LIBS})
+else()
+  set(_mg_shared_default ON)
+endif()
+option(MATGRAPH_BUILD_SHARED "Build libmatgraph and the C ABI library shared (OFF: static)" ${_mg_shared_default})
+if(MATGRAPH_BUILD_SHARED)
+  set(MATGRAPH_LIBRARY_TYPE SHARED)
+else()
+  set(MATGRAPH_LIBRARY_TYPE STATIC)
+endif()
+
+# Every setting below is scoped to matgraph's targets (cmake/MatgraphTargetDefaults.cmake) or to
+# the top-level build: nothing leaks into, or overrides, a parent project that add_subdirectory()s it.
+if(MATGRAPH_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_CXX_EXTENSIONS OFF)
-set(CMAKE_CXX_VISIBILITY_PRESET hidden)
-set(CMAKE_C_VISIBILITY_PRESET hidden)
-set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
-set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-
 include(GNUInstallDirs)
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
-set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
-# Installed binaries find libmatgraph next to them; build-tree binaries keep their build RPATH.
-set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
-
-list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
-include(MatgraphDependencies)
+include(${PROJECT_SOURCE_DIR}/cmake/MatgraphTargetDefaults.cmake)
+include(${PROJECT_SOURCE_DIR}/cmake/MatgraphDependencies.cmake)
 
 add_subdirectory(libmatgraph)
 add_subdirectory(bindings/c)
@@ -51,5 +52,5 @@ if(MATGRAPH_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 if(MATGRAPH_INSTALL)
-  include(MatgraphInstall)
+  include(${PROJECT_SOURCE_DIR}/cmake/MatgraphInstall.cmake)
 endif()

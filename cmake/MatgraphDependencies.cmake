@@ -13,3 +13,20 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
 # TorchConfig puts its flags in TORCH_CXX_FLAGS (the C++11 ABI define); targets get them through
 # the imported torch target, so nothing is added globally here.
+
+# As a subproject (add_subdirectory), matgraph's libraries are linked from the parent's
+# directories, which must see the imported targets of their link interfaces (torch; for the static
+# libraries all of the above): promote those created here to global. (A parent that find_package()s
+# them itself, before or after, gets the same targets.)
+if(NOT MATGRAPH_TOP_LEVEL)
+  if(CMAKE_VERSION VERSION_LESS 3.21)
+    message(FATAL_ERROR "matgraph as a subproject needs CMake 3.21 or newer (IMPORTED_TARGETS)")
+  endif()
+  get_property(_mg_imported DIRECTORY PROPERTY IMPORTED_TARGETS)
+  foreach(t IN LISTS _mg_imported)
+    get_target_property(_mg_global ${t} IMPORTED_GLOBAL)
+    if(NOT _mg_global)
+      set_property(TARGET ${t} PROPERTY IMPORTED_GLOBAL TRUE)
+    endif()
+  endforeach()
+endif()

@@ -6,6 +6,8 @@ install(TARGETS matgraph matgraph_c EXPORT matgraphTargets
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS matgraph_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# Installed binaries find libmatgraph next to them; build-tree binaries keep their build RPATH.
+set_target_properties(matgraph matgraph_c matgraph_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/libmatgraph/include/matgraph
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 # The project's own base graphs for datasets (matgraph dataset build --sources <datadir>/matgraph/base_graphs).

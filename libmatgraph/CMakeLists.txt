@@ -1,26 +1,89 @@
 configure_file(include/matgraph/version.hpp.in ${PROJECT_BINARY_DIR}/include/matgraph/version.hpp @ONLY)
 
-# One folder per area; each area's public surface is one header in include/matgraph/.
-file(GLOB MATGRAPH_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
-file(GLOB MATGRAPH_GRAPH_SOURCES CONFIGURE_DEPENDS src/graph/*.cpp)
-file(GLOB MATGRAPH_EVAL_SOURCES CONFIGURE_DEPENDS src/eval/*.cpp)
-file(GLOB MATGRAPH_NODES_SOURCES CONFIGURE_DEPENDS src/nodes/*.cpp)
-file(GLOB MATGRAPH_RENDER_SOURCES CONFIGURE_DEPENDS src/render/*.cpp)
-file(GLOB MATGRAPH_IO_SOURCES CONFIGURE_DEPENDS src/io/*.cpp)
-file(GLOB MATGRAPH_SBS_SOURCES CONFIGURE_DEPENDS src/sbs/*.cpp)
-file(GLOB MATGRAPH_LOSSES_SOURCES CONFIGURE_DEPENDS src/losses/*.cpp)
-file(GLOB MATGRAPH_OPTIM_SOURCES CONFIGURE_DEPENDS src/optim/*.cpp)
-file(GLOB MATGRAPH_ENCODE_SOURCES CONFIGURE_DEPENDS src/encode/*.cpp)
-file(GLOB MATGRAPH_DATASET_SOURCES CONFIGURE_DEPENDS src/dataset/*.cpp)
-file(GLOB MATGRAPH_SEQUENCE_SOURCES CONFIGURE_DEPENDS src/sequence/*.cpp)
-file(GLOB MATGRAPH_MODELS_SOURCES CONFIGURE_DEPENDS src/models/*.cpp)
-file(GLOB MATGRAPH_SAMPLING_SOURCES CONFIGURE_DEPENDS src/sampling/*.cpp)
+# Every source file is listed (no file(GLOB)): the test `sources.listed` (tests/check_sources.cmake)
+# fails when a .cpp under src/ or cli/ is missing here. One folder per area; each area's public
+# surface is one header in include/matgraph/.
+set(MATGRAPH_SOURCES
+  src/core/runtime.cpp src/core/version.cpp
+  src/graph/graph.cpp src/graph/json.cpp src/graph/registry.cpp src/graph/validate.cpp
+  src/eval/context.cpp src/eval/evaluator.cpp src/eval/maps.cpp src/eval/params.cpp
+  src/nodes/ops.cpp
+  src/render/render.cpp
+  src/io/image_io.cpp src/io/plot.cpp src/io/safetensors.cpp src/io/text.cpp src/io/text_files.cpp
+  src/sbs/function_graph.cpp src/sbs/importer.cpp src/sbs/node_mapping.cpp src/sbs/package.cpp src/sbs/values.cpp
+  src/sbs/xml_limits.cpp
+  src/losses/loss.cpp src/losses/random_net.cpp src/losses/swd.cpp src/losses/vgg.cpp
+  src/optim/optimizer.cpp src/optim/param_space.cpp src/optim/perturb.cpp src/optim/search.cpp
+  src/encode/encoder.cpp src/encode/texture_descriptor.cpp
+  src/dataset/augment.cpp src/dataset/build.cpp src/dataset/caption.cpp src/dataset/cleanup.cpp src/dataset/merge.cpp
+  src/dataset/reader.cpp src/dataset/sources.cpp src/dataset/split.cpp
+  src/sequence/delinearize.cpp src/sequence/linearize.cpp src/sequence/vocabulary.cpp
+  src/models/layers.cpp src/models/model.cpp src/models/model_files.cpp src/models/networks.cpp src/models/train.cpp
+  src/models/training_data.cpp
+  src/sampling/edge_sampler.cpp src/sampling/generate.cpp src/sampling/node_sampler.cpp src/sampling/nucleus.cpp
+  src/sampling/param_sampler.cpp src/sampling/prefix.cpp src/sampling/sampler.cpp)
 
-add_library(matgraph SHARED
-  ${MATGRAPH_CORE_SOURCES} ${MATGRAPH_GRAPH_SOURCES} ${MATGRAPH_EVAL_SOURCES}
-  ${MATGRAPH_NODES_SOURCES} ${MATGRAPH_RENDER_SOURCES} ${MATGRAPH_IO_SOURCES} ${MATGRAPH_SBS_SOURCES}
-  ${MATGRAPH_LOSSES_SOURCES} ${MATGRAPH_OPTIM_SOURCES} ${MATGRAPH_ENCODE_SOURCES} ${MATGRAPH_DATASET_SOURCES}
-  ${MATGRAPH_SEQUENCE_SOURCES} ${MATGRAPH_MODELS_SOURCES} ${MATGRAPH_SAMPLING_SOURCES})
+# The node types: each file defines MATGRAPH_REGISTER_NODES(<its file name without .cpp>) (see
+# src/nodes/define.hpp). Adding a node = one new file + its line here; files may sit in subfolders
+# of src/nodes, but file names must be unique.
+set(MATGRAPH_NODE_SOURCES
+  src/nodes/filters_blend.cpp
+  src/nodes/filters_channels.cpp
+  src/nodes/filters_curve.cpp
+  src/nodes/filters_directional.cpp
+  src/nodes/filters_distance.cpp
+  src/nodes/filters_spatial.cpp
+  src/nodes/filters_tone.cpp
+  src/nodes/fxmaps.cpp
+  src/nodes/generators_cells.cpp
+  src/nodes/generators_noise.cpp
+  src/nodes/generators_pattern.cpp
+  src/nodes/lib_extras_patterns.cpp
+  src/nodes/lib_extras_strokes.cpp
+  src/nodes/lib_filters_adjust.cpp
+  src/nodes/lib_filters_spatial.cpp
+  src/nodes/lib_filters_tile.cpp
+  src/nodes/lib_materials.cpp
+  src/nodes/lib_normals_noises_generators.cpp
+  src/nodes/lib_normals_noises_normals.cpp
+  src/nodes/lib_patterns_bricks.cpp
+  src/nodes/lib_patterns_spots.cpp
+  src/nodes/lib_patterns_spots_grunge.cpp
+  src/nodes/lib_patterns_spots_more.cpp
+  src/nodes/outputs.cpp
+  src/nodes/switches.cpp)
+
+# Registration is explicit, so that it works in the static library too (whose linker drops object
+# files nobody references: static registrar objects would never run). builtin_nodes.cpp calls each
+# file's function once, from the first Registry::global() (src/graph/registry.cpp).
+set(_mg_node_ids "")
+set(_mg_node_declarations "")
+set(_mg_node_calls "")
+foreach(src IN LISTS MATGRAPH_NODE_SOURCES)
+  get_filename_component(stem ${src} NAME_WLE)
+  string(MAKE_C_IDENTIFIER ${stem} id)
+  if(id IN_LIST _mg_node_ids)
+    message(FATAL_ERROR "MATGRAPH_NODE_SOURCES: two node files are named ${stem}.cpp (the name is the registration function's)")
+  endif()
+  list(APPEND _mg_node_ids ${id})
+  string(APPEND _mg_node_declarations "void register_nodes_${id}(Registry& registry);  // ${src}\n")
+  string(APPEND _mg_node_calls "  register_nodes_${id}(registry);\n")
+endforeach()
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/builtin_nodes.cpp CONTENT [[
+// Generated by libmatgraph/CMakeLists.txt from MATGRAPH_NODE_SOURCES: do not edit.
+#include "matgraph/graph.hpp"
+
+namespace matgraph {
+
+@_mg_node_declarations@
+void register_builtin_nodes(Registry& registry) {
+@_mg_node_calls@}
+
+}  // namespace matgraph
+]] @ONLY)
+
+add_library(matgraph ${MATGRAPH_LIBRARY_TYPE}
+  ${MATGRAPH_SOURCES} ${MATGRAPH_NODE_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/builtin_nodes.cpp)
 add_library(matgraph::matgraph ALIAS matgraph)
 
 # The default model is embedded into the library (.incbin), so generation needs no data files.
@@ -42,13 +105,25 @@ target_link_libraries(matgraph
   PUBLIC ${TORCH_LIBRARIES}
   PRIVATE fmt::fmt spdlog::spdlog nlohmann_json::nlohmann_json PkgConfig::OIIO Threads::Threads pugixml::pugixml)
 target_compile_options(matgraph PRIVATE -Wall -Wextra)
+matgraph_target_defaults(matgraph)
+# Consumers need C++17 for the headers (at least: a parent project's C++20 wins).
+target_compile_features(matgraph PUBLIC cxx_std_17)
 set_target_properties(matgraph PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+# MATGRAPH_API (include/matgraph/core.hpp): matgraph_EXPORTS (CMake's DEFINE_SYMBOL) while building
+# the shared library; MATGRAPH_STATIC for the static one and everything that uses it.
+if(NOT MATGRAPH_BUILD_SHARED)
+  target_compile_definitions(matgraph PUBLIC MATGRAPH_STATIC)
+endif()
+# For tests/check_sources.cmake.
+set_property(TARGET matgraph PROPERTY MATGRAPH_NODE_SOURCES ${MATGRAPH_NODE_SOURCES})
 # ATen headers dominate compile time: precompile them once for the whole library.
 target_precompile_headers(matgraph PRIVATE <ATen/ATen.h> <vector> <string> <map>)
 
 # The command-line tool.
-file(GLOB MATGRAPH_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
-add_executable(matgraph_cli ${MATGRAPH_CLI_SOURCES})
+add_executable(matgraph_cli
+  cli/commands.cpp cli/commands_dataset.cpp cli/commands_generate.cpp cli/commands_optimize.cpp cli/commands_sbs.cpp
+  cli/commands_train.cpp cli/main.cpp cli/progress.cpp)
+matgraph_target_defaults(matgraph_cli)
 set_target_properties(matgraph_cli PROPERTIES OUTPUT_NAME matgraph)
 target_link_libraries(matgraph_cli PRIVATE matgraph CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 target_include_directories(matgraph_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,8 +1,14 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
-file(GLOB MATGRAPH_TEST_SOURCES CONFIGURE_DEPENDS cpp/*.cpp)
-add_executable(matgraph_tests ${MATGRAPH_TEST_SOURCES})
+# Listed explicitly; the test `sources.listed` below fails when a .cpp of cpp/ is missing here.
+add_executable(matgraph_tests
+  cpp/support.cpp cpp/test_main.cpp
+  cpp/test_dataset.cpp cpp/test_encode.cpp cpp/test_eval.cpp cpp/test_graph.cpp cpp/test_io.cpp cpp/test_losses.cpp
+  cpp/test_models.cpp cpp/test_nodes.cpp cpp/test_nodes_atomic.cpp cpp/test_nodes_bricks.cpp cpp/test_nodes_extras.cpp
+  cpp/test_nodes_filters.cpp cpp/test_nodes_materials.cpp cpp/test_nodes_normals_noises.cpp
+  cpp/test_nodes_patterns_spots.cpp cpp/test_optim.cpp cpp/test_render.cpp cpp/test_sbs.cpp cpp/test_sequence.cpp)
+matgraph_target_defaults(matgraph_tests)
 target_link_libraries(matgraph_tests PRIVATE matgraph Catch2::Catch2 fmt::fmt)
 target_include_directories(matgraph_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cpp)
 target_compile_definitions(matgraph_tests PRIVATE
@@ -12,6 +18,45 @@ set_source_files_properties(cpp/test_main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS
 catch_discover_tests(matgraph_tests TEST_PREFIX "cpp." PROPERTIES ENVIRONMENT "MATGRAPH_NUM_THREADS=1")
 
 add_subdirectory(c)
+
+# Every .cpp of libmatgraph/src, libmatgraph/cli and tests/cpp (and every file of python/matgraph)
+# is in a source list, and every node file is in MATGRAPH_NODE_SOURCES: a forgotten file fails
+# here instead of being silently left out of the build.
+set(_mg_listed "")
+foreach(t matgraph matgraph_cli matgraph_tests matgraph_python_files)
+  if(NOT TARGET ${t})
+    continue()
+  endif()
+  get_target_property(dir ${t} SOURCE_DIR)
+  get_target_property(srcs ${t} SOURCES)
+  if(t STREQUAL matgraph_python_files)
+    get_target_property(srcs ${t} MATGRAPH_LISTED_SOURCES)
+  endif()
+  foreach(s IN LISTS srcs)
+    get_filename_component(abs ${s} ABSOLUTE BASE_DIR ${dir})
+    list(APPEND _mg_listed ${abs})
+  endforeach()
+endforeach()
+get_target_property(_mg_node_sources matgraph MATGRAPH_NODE_SOURCES)
+list(TRANSFORM _mg_node_sources PREPEND ${PROJECT_SOURCE_DIR}/libmatgraph/)
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/listed_sources.cmake CONTENT [[
+set(LISTED_SOURCES "@_mg_listed@")
+set(NODE_SOURCES "@_mg_node_sources@")
+set(CHECK_PYTHON @MATGRAPH_BUILD_PYTHON@)
+]] @ONLY)
+add_test(NAME sources.listed COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
+  -DLISTS=${CMAKE_CURRENT_BINARY_DIR}/listed_sources.cmake -P ${CMAKE_CURRENT_SOURCE_DIR}/check_sources.cmake)
+
+# matgraph as a subproject (add_subdirectory) of a project with other global settings.
+add_test(NAME consumer.add_subdirectory
+  COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/subproject
+    -DMATGRAPH_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/subproject-work
+    -DGRAPH=${PROJECT_SOURCE_DIR}/examples/graphs/bricks.json
+    -DCXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/subproject/run.cmake)
+set_tests_properties(consumer.add_subdirectory PROPERTIES TIMEOUT 1200)
 
 # A CMake project outside this tree finds the installed package and links it.
 add_test(NAME consumer.find_package

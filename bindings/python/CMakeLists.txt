@@ -26,6 +26,7 @@ set(MATGRAPH_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/matgraph)
 # NO_EXTRAS: no LTO (link time on small machines) and no stripping (readable backtraces).
 pybind11_add_module(_core MODULE NO_EXTRAS module.cpp graph.cpp tensors.cpp sbs.cpp optim.cpp dataset.cpp sequence.cpp models.cpp)
 target_link_libraries(_core PRIVATE matgraph ${MATGRAPH_TORCH_PYTHON_LIBRARY})
+matgraph_target_defaults(_core)
 target_compile_options(_core PRIVATE -Wall -Wextra)
 
 # Build tree: find libmatgraph in build/lib relative to the module; installed: relative to the
@@ -43,11 +44,12 @@ set_target_properties(_core PROPERTIES
   INSTALL_RPATH "$ORIGIN/${_mg_install_rel}")
 
 # Copy the package's Python files next to the module at build time, so edits propagate on the
-# next build (CONFIGURE_DEPENDS picks up added files).
-file(GLOB MATGRAPH_PYTHON_SOURCES CONFIGURE_DEPENDS
-  ${PROJECT_SOURCE_DIR}/python/matgraph/*.py
-  ${PROJECT_SOURCE_DIR}/python/matgraph/*.pyi
-  ${PROJECT_SOURCE_DIR}/python/matgraph/py.typed)
+# next build. Listed explicitly: the test `sources.listed` fails when a file of python/matgraph/
+# is missing here.
+set(MATGRAPH_PYTHON_SOURCES)
+foreach(name __init__.py _core.pyi _registry.py dataset.py py.typed)
+  list(APPEND MATGRAPH_PYTHON_SOURCES ${PROJECT_SOURCE_DIR}/python/matgraph/${name})
+endforeach()
 set(MATGRAPH_PYTHON_COPIES "")
 foreach(src IN LISTS MATGRAPH_PYTHON_SOURCES)
   get_filename_component(name ${src} NAME)
@@ -60,6 +62,7 @@ foreach(src IN LISTS MATGRAPH_PYTHON_SOURCES)
   list(APPEND MATGRAPH_PYTHON_COPIES ${dst})
 endforeach()
 add_custom_target(matgraph_python_files ALL DEPENDS ${MATGRAPH_PYTHON_COPIES})
+set_property(TARGET matgraph_python_files PROPERTY MATGRAPH_LISTED_SOURCES ${MATGRAPH_PYTHON_SOURCES})
 add_dependencies(_core matgraph_python_files)
 
 if(MATGRAPH_INSTALL)

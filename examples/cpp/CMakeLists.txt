@@ -1,2 +1,3 @@
 add_executable(matgraph_example_cpp fit_roughness.cpp)
+matgraph_target_defaults(matgraph_example_cpp)
 target_link_libraries(matgraph_example_cpp PRIVATE matgraph)

@@ -2,6 +2,7 @@
 
 # The header compiles as strict C99 and every declaration in it links against the library.
 add_executable(matgraph_c_header_test header_test.c)
+matgraph_target_defaults(matgraph_c_header_test)
 target_link_libraries(matgraph_c_header_test PRIVATE matgraph::c)
 set_target_properties(matgraph_c_header_test PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
@@ -13,6 +14,7 @@ add_test(NAME c.header COMMAND matgraph_c_header_test)
 # when the file does not exist); an optional argument 2 receives the 64 px basecolor as raw
 # little-endian float32.
 add_executable(matgraph_test_c_api test_c_api.c)
+matgraph_target_defaults(matgraph_test_c_api)
 target_link_libraries(matgraph_test_c_api PRIVATE matgraph::c)
 set_target_properties(matgraph_test_c_api PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
