@@ -56,7 +56,9 @@ add_test(NAME consumer.add_subdirectory
     -DGRAPH=${PROJECT_SOURCE_DIR}/examples/graphs/bricks.json
     -DCXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/subproject/run.cmake)
-set_tests_properties(consumer.add_subdirectory PROPERTIES TIMEOUT 1200)
+# It compiles libmatgraph a second time (once, then only what changed: the work directory is
+# kept, and ccache is used when available) with -j2.
+set_tests_properties(consumer.add_subdirectory PROPERTIES TIMEOUT 3600 PROCESSORS 2)
 
 # A CMake project outside this tree finds the installed package and links it.
 add_test(NAME consumer.find_package

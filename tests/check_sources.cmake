@@ -2,6 +2,7 @@
 # tests/CMakeLists.txt, bindings/python/CMakeLists.txt), or a node file (one that defines
 # MATGRAPH_REGISTER_NODES) is not in MATGRAPH_NODE_SOURCES, so that its nodes are registered.
 #   cmake -DROOT=<source dir> -DLISTS=<build>/tests/listed_sources.cmake -P check_sources.cmake
+cmake_minimum_required(VERSION 3.18)
 include(${LISTS})
 file(GLOB_RECURSE found LIST_DIRECTORIES false
   ${ROOT}/libmatgraph/src/*.cpp ${ROOT}/libmatgraph/cli/*.cpp ${ROOT}/tests/cpp/*.cpp)
