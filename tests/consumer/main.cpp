@@ -1,4 +1,5 @@
-// A program outside the matgraph tree, built against the installed package.
+// A program outside the matgraph tree, built against the installed package (tests/consumer) or
+// with matgraph as a subproject (tests/subproject).
 #include <matgraph/matgraph.hpp>
 
 #include <cstdio>

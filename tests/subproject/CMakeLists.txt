@@ -16,9 +16,10 @@ set(MATGRAPH_BUILD_EXAMPLES OFF)
 set(MATGRAPH_BUILD_BENCH OFF)
 add_subdirectory(${MATGRAPH_SOURCE_DIR} matgraph)
 
-add_executable(subproject_app main.cpp)
+# The programs of the find_package consumer (tests/consumer), built here from matgraph's sources.
+add_executable(subproject_app ../consumer/main.cpp cxx20.cpp)
 target_link_libraries(subproject_app PRIVATE matgraph::matgraph)
-add_executable(subproject_app_c main.c)
+add_executable(subproject_app_c ../consumer/main.c)
 target_link_libraries(subproject_app_c PRIVATE matgraph::c)
 
 # matgraph left this project's settings alone.
