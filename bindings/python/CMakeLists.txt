@@ -36,11 +36,18 @@ set(MATGRAPH_PYTHON_INSTALL_DIR lib/python3/dist-packages/matgraph CACHE STRING
     "Where the Python package is installed, relative to the prefix")
 file(RELATIVE_PATH _mg_install_rel ${CMAKE_INSTALL_PREFIX}/${MATGRAPH_PYTHON_INSTALL_DIR}
      ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR})
+# A wheel (pip install ., python/build_backend) holds libmatgraph next to the module.
+option(MATGRAPH_PYTHON_WHEEL "Install the Python package as a self-contained wheel (component matgraph_wheel)" OFF)
+if(MATGRAPH_PYTHON_WHEEL)
+  set(_mg_install_rpath "$ORIGIN")
+else()
+  set(_mg_install_rpath "$ORIGIN/${_mg_install_rel}")
+endif()
 set_target_properties(_core PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${MATGRAPH_PYTHON_PACKAGE_DIR}
   BUILD_RPATH_USE_ORIGIN ON
   BUILD_RPATH "$ORIGIN/${_mg_build_rel}"
-  INSTALL_RPATH "$ORIGIN/${_mg_install_rel}")
+  INSTALL_RPATH "${_mg_install_rpath}")
 
 # Copy the package's Python files next to the module at build time, so edits propagate on the
 # next build (CONFIGURE_DEPENDS picks up added files).
@@ -65,4 +72,12 @@ add_dependencies(_core matgraph_python_files)
 if(MATGRAPH_INSTALL)
   install(TARGETS _core LIBRARY DESTINATION ${MATGRAPH_PYTHON_INSTALL_DIR})
   install(FILES ${MATGRAPH_PYTHON_SOURCES} DESTINATION ${MATGRAPH_PYTHON_INSTALL_DIR})
+endif()
+
+# The wheel's contents, relative to its root (the build backend installs this component only):
+# matgraph/{*.py, _core.pyi, py.typed, _core.<abi>.so, libmatgraph.so.<soversion>}.
+if(MATGRAPH_PYTHON_WHEEL)
+  install(TARGETS _core LIBRARY DESTINATION matgraph COMPONENT matgraph_wheel)
+  install(TARGETS matgraph LIBRARY DESTINATION matgraph NAMELINK_SKIP COMPONENT matgraph_wheel)
+  install(FILES ${MATGRAPH_PYTHON_SOURCES} DESTINATION matgraph COMPONENT matgraph_wheel)
 endif()

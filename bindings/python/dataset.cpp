@@ -176,8 +176,8 @@ void bind_dataset(py::module_& m) {
       .def(py::init([](const std::filesystem::path& dir, const std::string& split) {
              return matgraph::Dataset(dir.string(), split);
            }),
-           py::arg("dir"), py::arg("split") = "train")
-      .def("__len__", &matgraph::Dataset::size)
+           py::arg("dir"), py::arg("split") = "train", "Opens one split ('train', 'val' or 'all') of a dataset folder.")
+      .def("__len__", &matgraph::Dataset::size, "The number of samples of the split.")
       .def(
           "get",
           [](const matgraph::Dataset& d, std::int64_t i) {
@@ -199,13 +199,13 @@ void bind_dataset(py::module_& m) {
             out["id"] = s.id;
             return out;
           },
-          py::arg("index"))
-      .def("manifest", &matgraph::Dataset::manifest_json)
+          py::arg("index"), "Sample `index` as a dict (graph, condition, image, caption, ids).")
+      .def("manifest", &matgraph::Dataset::manifest_json, "The dataset's manifest.json text.")
       .def("conditions", [](const matgraph::Dataset& d) {
         py::gil_scoped_release nogil;
         return d.conditions();
-      })
-      .def("base_ids", &matgraph::Dataset::base_ids);
+      }, "Every condition vector of the split, N x dim.")
+      .def("base_ids", &matgraph::Dataset::base_ids, "The base graph id of every sample of the split.");
 }
 
 }  // namespace matgraph_py

@@ -162,13 +162,6 @@ py::object to_python(const ParamValue& pv, const ParamDef* d) {
   return py::none();
 }
 
-// NodeType's member functions are not exported from libmatgraph: look parameters up here.
-const ParamDef* find_param(const NodeType& t, const std::string& name) {
-  for (const auto& d : t.params)
-    if (d.name == name) return &d;
-  return nullptr;
-}
-
 const Node& node_or_throw(const Graph& g, const std::string& id) {
   const Node* n = g.find(id);
   if (!n) throw ValidationError("no node '" + id + "'");
@@ -176,7 +169,7 @@ const Node& node_or_throw(const Graph& g, const std::string& id) {
 }
 
 const ParamDef& param_or_throw(const NodeType& t, const std::string& node, const std::string& param) {
-  const ParamDef* d = find_param(t, param);
+  const ParamDef* d = t.find_param(param);
   if (!d) throw ValidationError("node '" + node + "': type '" + t.name + "' has no parameter '" + param + "'");
   return *d;
 }
@@ -199,7 +192,7 @@ py::list nodes_of(const Graph& g) {
   for (const Node& n : g.nodes()) {
     const NodeType* t = Registry::global().find(n.type);
     py::dict params;
-    for (const auto& [k, v] : n.params) params[py::str(k)] = to_python(v, t ? find_param(*t, k) : nullptr);
+    for (const auto& [k, v] : n.params) params[py::str(k)] = to_python(v, t ? t->find_param(k) : nullptr);
     py::dict d;
     d["id"] = n.id;
     d["type"] = n.type;
@@ -251,8 +244,8 @@ GraphClass bind_graph(py::module_& m) {
             return out;
           },
           "Every structural problem as a message; empty when the graph is valid.")
-      .def_readwrite("name", &Graph::name)
-      .def_readwrite("description", &Graph::description)
+      .def_readwrite("name", &Graph::name, "The graph's name (a str).")
+      .def_readwrite("description", &Graph::description, "Free text describing the graph (a str).")
       .def_readwrite("tags", &Graph::tags, "List of tag strings (assign a new list to change it).")
       .def_readwrite("seed", &Graph::seed, "Graph random seed; offsets every node's `randomseed`.")
       .def_property(

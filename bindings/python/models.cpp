@@ -46,15 +46,17 @@ void bind_models(py::module_& m) {
                   "Loads a model folder (config.json + weights.safetensors); ModelError if it is missing or corrupt.")
       .def_static("default", [] { return &Model::default_model(); }, py::return_value_policy::reference,
                   "The default model built into the library.")
-      .def("save", [](const Model& self, const std::filesystem::path& p) { self.save(p.string()); }, py::arg("folder"))
+      .def("save", [](const Model& self, const std::filesystem::path& p) { self.save(p.string()); }, py::arg("folder"),
+           "Writes the model folder (config.json + weights.safetensors) that Model.load reads.")
       .def_property_readonly("encoder", &Model::encoder, "Name of the condition encoder the model reads.")
-      .def_property_readonly("condition_dim", &Model::condition_dim)
-      .def_property_readonly("vocabulary", &Model::vocabulary, py::return_value_policy::copy)
+      .def_property_readonly("condition_dim", &Model::condition_dim, "Length of the condition vectors the model reads.")
+      .def_property_readonly("vocabulary", &Model::vocabulary, py::return_value_policy::copy,
+                             "A copy of the model's Vocabulary.")
       .def("trained", [](const Model& self, const std::string& part) { return self.trained(matgraph::model_part_from_string(part)); },
            py::arg("part"), "Whether 'nodes', 'edges' or 'params' has trained weights.")
       .def("num_parameters", [](const Model& self, const std::string& part) {
              return self.num_parameters(matgraph::model_part_from_string(part));
-           }, py::arg("part"))
+           }, py::arg("part"), "The number of weights of 'nodes', 'edges' or 'params'.")
       .def_property_readonly("training_info", &Model::training_info, "JSON text: how the model was trained.")
       .def("__repr__", [](const Model& self) {
         return "<matgraph.Model encoder=" + self.encoder() + " types=" + std::to_string(self.vocabulary().num_types()) + ">";

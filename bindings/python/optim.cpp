@@ -32,13 +32,14 @@ void bind_optim(py::module_& m) {
       .def_readonly("losses", &matgraph::OptimizeResult::losses, "The loss of every step.")
       .def_readonly("initial_loss", &matgraph::OptimizeResult::initial_loss, "Loss of the input graph.")
       .def_readonly("best_loss", &matgraph::OptimizeResult::best_loss, "Loss of the fitted graph.")
-      .def_readonly("best_step", &matgraph::OptimizeResult::best_step)
+      .def_readonly("best_step", &matgraph::OptimizeResult::best_step, "The step at which best_loss was reached.")
       .def_readonly("steps", &matgraph::OptimizeResult::steps, "Gradient steps run.")
-      .def_readonly("early_stopped", &matgraph::OptimizeResult::early_stopped)
-      .def_readonly("cancelled", &matgraph::OptimizeResult::cancelled)
+      .def_readonly("early_stopped", &matgraph::OptimizeResult::early_stopped,
+                    "Whether the loss stopped improving for `patience` steps before the last step.")
+      .def_readonly("cancelled", &matgraph::OptimizeResult::cancelled, "Whether the progress callback stopped the run.")
       .def_readonly("parameters", &matgraph::OptimizeResult::parameters, "The continuous parameters optimised.")
       .def_readonly("search_log", &matgraph::OptimizeResult::search_log, "Accepted discrete changes.")
-      .def_readonly("seconds", &matgraph::OptimizeResult::seconds)
+      .def_readonly("seconds", &matgraph::OptimizeResult::seconds, "Wall time of the run in seconds.")
       .def("__repr__", [](const matgraph::OptimizeResult& r) {
         return "<OptimizeResult loss " + std::to_string(r.initial_loss) + " -> " + std::to_string(r.best_loss) + " in " +
                std::to_string(r.steps) + " steps>";

@@ -84,6 +84,50 @@ matgraph::EvalOptions eval_options(int res, std::optional<std::int64_t> seed, bo
   return o;
 }
 
+// Defines an evaluation method with the keyword arguments Graph.evaluate / evaluate_all and
+// Evaluator.evaluate / evaluate_all share.
+template <class Class, class F>
+void def_evaluation(Class& cls, const char* name, F&& f, const char* doc) {
+  cls.def(name, std::forward<F>(f), py::arg("res") = 512, py::arg("params") = py::none(), py::arg("seed") = py::none(),
+          py::arg("double") = false, doc);
+}
+
+// Validates and plans (a copy of) a graph, with the GIL released: Evaluator's constructor.
+matgraph::Evaluator make_evaluator(const Graph& g) {
+  Graph copy = g;  // the Python object may change while the GIL is released
+  py::gil_scoped_release nogil;
+  return matgraph::Evaluator(std::move(copy));
+}
+
+// What Graph.evaluate / evaluate_all and Evaluator.evaluate / evaluate_all share: converts the
+// arguments with the GIL, then without it plans (a copy of) `g` unless an evaluator `ev` is given,
+// and runs `run(evaluator, options, overrides)`.
+template <class Run>
+auto run_evaluation(const matgraph::Evaluator* ev, const Graph* g, int res, const std::optional<py::dict>& params,
+                    std::optional<std::int64_t> seed, bool dbl, Run run) {
+  const auto opts = eval_options(res, seed, dbl);
+  const ParameterSet overrides = params ? to_parameters(*params) : ParameterSet{};
+  std::optional<Graph> copy;
+  if (!ev) copy = *g;  // the Python object may change while the GIL is released
+  py::gil_scoped_release nogil;
+  if (ev) return run(*ev, opts, overrides);
+  return run(matgraph::Evaluator(std::move(*copy)), opts, overrides);
+}
+
+py::dict evaluate_maps(const matgraph::Evaluator* ev, const Graph* g, int res, const std::optional<py::dict>& params,
+                       std::optional<std::int64_t> seed, bool dbl) {
+  return from_maps(run_evaluation(ev, g, res, params, seed, dbl, [](const auto& e, const auto& o, const auto& p) {
+    return e.evaluate(o, p);
+  }));
+}
+
+std::map<std::string, at::Tensor> evaluate_outputs(const matgraph::Evaluator* ev, const Graph* g, int res,
+                                                   const std::optional<py::dict>& params,
+                                                   std::optional<std::int64_t> seed, bool dbl) {
+  return run_evaluation(ev, g, res, params, seed, dbl,
+                        [](const auto& e, const auto& o, const auto& p) { return e.evaluate_all(o, p); });
+}
+
 matgraph::PixelFormat pixel_format(const std::string& s) {
   if (s == "auto") return matgraph::PixelFormat::Auto;
   if (s == "uint8") return matgraph::PixelFormat::UInt8;
@@ -121,43 +165,46 @@ void bind_tensors(py::module_& m, GraphClass& graph) {
           },
           py::arg("params"), py::arg("index") = 0,
           "Writes parameter values (batch item `index`) back into the graph, clamped to each range and\n"
-          "rounded for discrete types.")
-      .def(
-          "evaluate",
-          [](const Graph& g, int res, const std::optional<py::dict>& params, std::optional<std::int64_t> seed,
-             bool dbl) {
-            const auto opts = eval_options(res, seed, dbl);
-            ParameterSet overrides = params ? to_parameters(*params) : ParameterSet{};
-            Graph copy = g;  // the Python object may change while the GIL is released
-            Maps maps;
-            {
-              py::gil_scoped_release nogil;
-              maps = matgraph::Evaluator(std::move(copy)).evaluate(opts, overrides);
-            }
-            return from_maps(maps);
-          },
-          py::arg("res") = 512, py::arg("params") = py::none(), py::arg("seed") = py::none(),
-          py::arg("double") = false,
-          "Evaluates the graph to {'basecolor', 'normal', 'roughness', 'metallic', 'height'} (those it\n"
-          "outputs), each B x C x H x W. `params` overrides values with tensors of shape (n,) or (B, n);\n"
-          "B > 1 evaluates B variants at once and the maps keep autograd history to the given tensors.\n"
-          "ValidationError for an invalid graph, EvalError for a bad resolution or batch.")
-      .def(
-          "evaluate_all",
-          [](const Graph& g, int res, const std::optional<py::dict>& params, std::optional<std::int64_t> seed,
-             bool dbl) {
-            const auto opts = eval_options(res, seed, dbl);
-            ParameterSet overrides = params ? to_parameters(*params) : ParameterSet{};
-            Graph copy = g;
-            std::map<std::string, at::Tensor> outs;
-            {
-              py::gil_scoped_release nogil;
-              outs = matgraph::Evaluator(std::move(copy)).evaluate_all(opts, overrides);
-            }
-            return outs;
-          },
-          py::arg("res") = 512, py::arg("params") = py::none(), py::arg("seed") = py::none(),
-          py::arg("double") = false, "Every node's outputs, keyed 'node:slot', for inspection and thumbnails.");
+          "rounded for discrete types.");
+  def_evaluation(
+      graph, "evaluate",
+      [](const Graph& g, int res, const std::optional<py::dict>& params, std::optional<std::int64_t> seed, bool dbl) {
+        return evaluate_maps(nullptr, &g, res, params, seed, dbl);
+      },
+      "Evaluates the graph to {'basecolor', 'normal', 'roughness', 'metallic', 'height'} (those it\n"
+      "outputs), each B x C x H x W. `params` overrides values with tensors of shape (n,) or (B, n);\n"
+      "B > 1 evaluates B variants at once and the maps keep autograd history to the given tensors.\n"
+      "ValidationError for an invalid graph, EvalError for a bad resolution or batch. Plans the graph\n"
+      "on every call: matgraph.Evaluator evaluates one graph repeatedly without re-planning it.");
+  def_evaluation(
+      graph, "evaluate_all",
+      [](const Graph& g, int res, const std::optional<py::dict>& params, std::optional<std::int64_t> seed, bool dbl) {
+        return evaluate_outputs(nullptr, &g, res, params, seed, dbl);
+      },
+      "Every node's outputs, keyed 'node:slot', for inspection and thumbnails (arguments as evaluate).");
+
+  py::class_<matgraph::Evaluator> evaluator(
+      m, "Evaluator",
+      "A graph validated and planned once, for repeated evaluation (any resolution, seed, parameters).\n"
+      "It holds its own copy of the graph: later edits of the Graph object do not reach it.");
+  evaluator
+      .def(py::init(&make_evaluator), py::arg("graph"),
+           "Validates and plans a copy of the graph; ValidationError if it does not validate.")
+      .def_property_readonly(
+          "graph", [](const matgraph::Evaluator& ev) { return Graph(ev.graph()); }, "A copy of the graph it evaluates.")
+      .def("__repr__", [](const matgraph::Evaluator& ev) {
+        return "<matgraph.Evaluator of graph " + py::repr(py::str(ev.graph().name)).cast<std::string>() + ">";
+      });
+  def_evaluation(
+      evaluator, "evaluate",
+      [](const matgraph::Evaluator& ev, int res, const std::optional<py::dict>& params, std::optional<std::int64_t> seed,
+         bool dbl) { return evaluate_maps(&ev, nullptr, res, params, seed, dbl); },
+                 "The maps, as Graph.evaluate returns them (same arguments), without re-planning the graph.");
+  def_evaluation(
+      evaluator, "evaluate_all",
+      [](const matgraph::Evaluator& ev, int res, const std::optional<py::dict>& params, std::optional<std::int64_t> seed,
+         bool dbl) { return evaluate_outputs(&ev, nullptr, res, params, seed, dbl); },
+                 "Every node's outputs keyed 'node:slot', as Graph.evaluate_all returns them.");
 
   m.def(
       "evaluate_batch",

@@ -19,6 +19,7 @@ import torch  # noqa: F401  (imported for its side effect)
 from ._core import (
     EvalError,
     Error,
+    Evaluator,
     Graph,
     IoError,
     Model,
@@ -70,6 +71,7 @@ from .dataset import Dataset
 
 # Public names live in `matgraph`, not in the private compiled module (docs, repr, pickling).
 Graph.__module__ = __name__
+Evaluator.__module__ = __name__
 OptimizeResult.__module__ = __name__
 Model.__module__ = __name__
 
@@ -85,6 +87,7 @@ __all__ = [
     "SbsImportError",
     # graphs and evaluation
     "Graph",
+    "Evaluator",
     "evaluate_batch",
     "render",
     "node_types",

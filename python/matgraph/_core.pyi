@@ -34,7 +34,8 @@ class EvalError(Error):
 class ModelError(Error):
     """A model file is missing, corrupt or of the wrong version."""
 
-class SbsImportError(Error): ...
+class SbsImportError(Error):
+    """A Substance graph uses node types or parameters matgraph does not implement (strict import)."""
 
 class Graph:
     """A material graph: nodes, edges and graph-level settings."""
@@ -89,6 +90,28 @@ class Graph:
         double: bool = False,
     ) -> Dict[str, torch.Tensor]: ...
 
+class Evaluator:
+    """A graph validated and planned once, for repeated evaluation; holds a copy of the graph."""
+
+    def __init__(self, graph: Graph) -> None: ...
+    @property
+    def graph(self) -> Graph:
+        """A copy of the graph it evaluates."""
+    def evaluate(
+        self,
+        res: int = 512,
+        params: Optional[Dict[str, TensorLike]] = None,
+        seed: Optional[int] = None,
+        double: bool = False,
+    ) -> Dict[str, torch.Tensor]: ...
+    def evaluate_all(
+        self,
+        res: int = 512,
+        params: Optional[Dict[str, TensorLike]] = None,
+        seed: Optional[int] = None,
+        double: bool = False,
+    ) -> Dict[str, torch.Tensor]: ...
+
 def evaluate_batch(
     graphs: Sequence[Graph], res: int = 512, seed: Optional[int] = None, double: bool = False
 ) -> Dict[str, torch.Tensor]: ...
@@ -122,17 +145,30 @@ def import_sbs_report(path: StrPath, lenient: bool = False) -> Tuple[Graph, Dict
 
 # Fitting a graph to a target image (matgraph.optimize) and the losses it uses.
 class OptimizeResult:
-    graph: Graph
-    losses: List[float]
-    initial_loss: float
-    best_loss: float
-    best_step: int
-    steps: int
-    early_stopped: bool
-    cancelled: bool
-    parameters: List[str]
-    search_log: List[str]
-    seconds: float
+    """What matgraph.optimize produced (read-only)."""
+
+    @property
+    def graph(self) -> Graph: ...
+    @property
+    def losses(self) -> List[float]: ...
+    @property
+    def initial_loss(self) -> float: ...
+    @property
+    def best_loss(self) -> float: ...
+    @property
+    def best_step(self) -> int: ...
+    @property
+    def steps(self) -> int: ...
+    @property
+    def early_stopped(self) -> bool: ...
+    @property
+    def cancelled(self) -> bool: ...
+    @property
+    def parameters(self) -> List[str]: ...
+    @property
+    def search_log(self) -> List[str]: ...
+    @property
+    def seconds(self) -> float: ...
 
 def optimize(
     graph: Graph,
@@ -216,6 +252,7 @@ class Vocabulary:
     @property
     def max_outputs(self) -> int: ...
     def type_id(self, type: str) -> int: ...
+    def __eq__(self, other: object) -> bool: ...
 
 def linearize(graph: Graph, vocab: Vocabulary, flipped: bool = True) -> Dict[str, Any]: ...
 def delinearize(sequences: Dict[str, Any], vocab: Vocabulary) -> Graph: ...

@@ -27,6 +27,7 @@ class Dataset(torch.utils.data.Dataset):
     """
 
     def __init__(self, dir: "str | os.PathLike[str]", split: str = "train") -> None:
+        """Opens split ``split`` of the dataset folder ``dir``; IoError if it is not a dataset."""
         self.dir = os.fspath(dir)
         self.split = split
         self._reader = None
