@@ -3,8 +3,10 @@
 # (python/build_backend), installs it into a fresh venv in /tmp that sees Debian's python3-torch
 # (--system-site-packages; --without-pip: the venv uses Debian's pip, so python3-venv is not needed),
 # then imports the installed package from outside the tree and evaluates and renders a graph.
-# Not run by CI. The CMake build folder is build/pip (MATGRAPH_WHEEL_BUILD_DIR to change it), reused
-# between runs; with a warm ccache a first run takes a few minutes.
+# Not run by CI: too slow. The CMake build folder is build/pip (MATGRAPH_WHEEL_BUILD_DIR to change it),
+# reused between runs. A first run compiles the whole library there (ccache seldom hits across build
+# folders: the precompiled ATen header differs); on the shared 2-core development machine that took
+# about an hour. A rerun rebuilds only what changed.
 # Needs python3-pip (apt-get install -y python3-pip).
 set -euo pipefail
 repo="$(cd "$(dirname "$0")/.." && pwd)"
