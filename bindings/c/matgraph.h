@@ -83,7 +83,10 @@ MG_API const char* mg_status_string(mg_status status);
 MG_API const char* mg_version(void);
 
 /**
- * Sets the number of threads used by evaluation and rendering, process wide.
+ * Sets the number of threads used by evaluation and rendering, process wide: this is the one
+ * intra-op thread pool of the torch runtime, shared by every thread of the process (and by any
+ * other library in it that uses torch). The only process-wide setting of this API: the `threads`
+ * fields of mg_eval_params, mg_optimize_params and mg_generate_params apply to their call only.
  * n <= 0 restores the default (MATGRAPH_NUM_THREADS if set, else the hardware concurrency).
  * Returns MG_OK (MG_ERR_INTERNAL only if the runtime refuses the setting).
  */
@@ -179,8 +182,8 @@ typedef struct mg_eval_params {
   int32_t resolution;      /**< output size in pixels: a power of two from 16 to 4096 (default 512) */
   int32_t use_seed;        /**< nonzero: `seed` replaces the graph's seed (default 0) */
   int64_t seed;            /**< graph seed used when use_seed is nonzero (default 0) */
-  int32_t threads;         /**< > 0: calls mg_set_num_threads(threads) first (process wide);
-                                0: keep the current setting (default) */
+  int32_t threads;         /**< > 0: use this many threads for this call, then restore the count
+                                it found; 0: the current mg_set_num_threads setting (default) */
 } mg_eval_params;
 
 /** Default evaluation settings: resolution 512, graph seed, current thread setting. */
@@ -284,7 +287,7 @@ typedef struct mg_optimize_params {
   int32_t search_rounds;   /**< discrete search rounds (seeds, tiling counts) between phases (default 0) */
   int32_t patience;        /**< early stop after this many steps without improvement; 0 never (default 60) */
   int64_t seed;            /**< seed of the search and the loss (default 0) */
-  int32_t threads;         /**< > 0: calls mg_set_num_threads(threads) first; 0 keeps the setting */
+  int32_t threads;         /**< > 0: threads for this call only (restored after); 0: current setting */
   mg_progress_fn progress; /**< may be NULL */
   void* user_data;         /**< passed to progress */
 } mg_optimize_params;
@@ -345,7 +348,7 @@ typedef struct mg_generate_params {
   double top_p;            /**< nucleus sampling threshold in (0, 1] (default 0.9) */
   int32_t batch;           /**< graphs decoded together (default 32) */
   int32_t resolution;      /**< evaluation size used to check and rank the graphs (default 128) */
-  int32_t threads;         /**< > 0: calls mg_set_num_threads(threads) first; 0 keeps the setting */
+  int32_t threads;         /**< > 0: threads for this call only (restored after); 0: current setting */
 } mg_generate_params;
 
 /** Default generation settings (see the fields). */

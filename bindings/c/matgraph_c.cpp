@@ -360,7 +360,7 @@ MG_API mg_status mg_graph_evaluate(const mg_graph* graph, const mg_eval_params* 
                                                     fn, params->struct_version, MG_EVAL_PARAMS_VERSION));
         if (params->threads < 0)
           fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: threads is {}; use 0 for the current setting", fn, params->threads));
-        if (params->threads > 0) matgraph::set_num_threads(params->threads);
+        const matgraph::ScopedNumThreads threads(params->threads);  // for this call only
         matgraph::EvalOptions opts;
         opts.resolution = params->resolution;
         if (params->use_seed) opts.seed = params->seed;
@@ -533,7 +533,7 @@ MG_API mg_status mg_optimize(const mg_graph* graph, const float* target_hwc, int
         if (params->threads < 0)
           fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: threads is {}; use 0 for the current setting", fn, params->threads));
         if (params->steps < 0) fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: steps is {}", fn, params->steps));
-        if (params->threads > 0) matgraph::set_num_threads(params->threads);
+        const matgraph::ScopedNumThreads threads(params->threads);  // for this call only
         matgraph::OptimizeOptions o;
         o.steps = params->steps;
         o.resolution = params->resolution;
@@ -633,7 +633,7 @@ MG_API mg_status mg_generate(const mg_model* model, const float* prompt_hwc, int
           if (channels != 3 && channels != 4) fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: channels must be 3 or 4, got {}", fn, channels));
           prompt = at::from_blob(const_cast<float*>(prompt_hwc), {height, width, channels}, at::kFloat).permute({2, 0, 1}).clone();
         }
-        if (params->threads > 0) matgraph::set_num_threads(params->threads);
+        const matgraph::ScopedNumThreads threads(params->threads);  // for this call only
         const matgraph::Model& m = model ? *model->model : matgraph::Model::default_model();
         matgraph::GenerateOptions o;
         o.count = params->count;

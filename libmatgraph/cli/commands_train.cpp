@@ -57,7 +57,7 @@ void add_train_command(CLI::App& app) {
     if (a->edge_epochs) o.part_epochs[ModelPart::Edges] = a->edge_epochs;
     if (a->param_epochs) o.part_epochs[ModelPart::Params] = a->param_epochs;
     o.keep_best = a->keep == "best";
-    o.threads = 0;
+    o.threads = 0;  // the global --threads setting, which main applies
     o.command = "matgraph train --data " + o.data + " --out " + o.out + " --model " + a->model + fmt::format(" --epochs {}", o.epochs) +
                 (a->node_epochs ? fmt::format(" --node-epochs {}", a->node_epochs) : "") +
                 (a->edge_epochs ? fmt::format(" --edge-epochs {}", a->edge_epochs) : "") +

@@ -588,11 +588,24 @@ static void test_eval_options(void) {
   ep = params_at(RES);
   ep.threads = -1;
   EXPECT_STATUS(mg_graph_evaluate(g, &ep, &m), MG_ERR_INVALID_ARGUMENT);
+  /* threads applies to the call only: the process-wide setting is what it was before. */
+  EXPECT_STATUS(mg_set_num_threads(2), MG_OK);
+  CHECK(mg_num_threads() == 2);
   ep.threads = 1;
+  EXPECT_STATUS(mg_graph_evaluate(g, &ep, &m), MG_OK);
+  CHECK(mg_num_threads() == 2);
+  mg_maps_free(m);
+  m = NULL;
+  EXPECT_STATUS(mg_set_num_threads(1), MG_OK);
+  ep.threads = 3;
   EXPECT_STATUS(mg_graph_evaluate(g, &ep, &m), MG_OK);
   CHECK(mg_num_threads() == 1);
   mg_maps_free(m);
   m = NULL;
+  ep.threads = 2; /* also restored when the call fails */
+  ep.resolution = 100;
+  EXPECT_STATUS(mg_graph_evaluate(g, &ep, &m), MG_ERR_EVAL);
+  CHECK(mg_num_threads() == 1);
   EXPECT_STATUS(mg_set_num_threads(2), MG_OK);
   CHECK(mg_num_threads() == 2);
   EXPECT_STATUS(mg_set_num_threads(0), MG_OK);
@@ -717,6 +730,7 @@ static void test_optimize(const char* graph_path) {
   float losses[64];
   size_t needed = 0, n_losses = 0;
   int calls = 0;
+  int32_t threads_before = 0;
   double v[4] = {0, 0, 0, 0};
   size_t count = 0;
 
@@ -728,7 +742,11 @@ static void test_optimize(const char* graph_path) {
   op.steps = 40;
   op.resolution = 32;
   op.patience = 0;
+  threads_before = mg_num_threads();
+  op.threads = threads_before == 1 ? 2 : 1; /* for this call only */
   CHECK(mg_optimize(g, target, 32, 32, 3, &op, &fitted, losses, 64, &n_losses, &res) == MG_OK);
+  CHECK(mg_num_threads() == threads_before);
+  op.threads = 0;
   CHECK(fitted != NULL);
   CHECK(n_losses == 40);
   CHECK(res.steps == 40);

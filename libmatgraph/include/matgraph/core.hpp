@@ -59,11 +59,28 @@ class MATGRAPH_API ModelError : public Error {
 /// The library's version string ("MAJOR.MINOR.PATCH") as compiled into the shared library.
 MATGRAPH_API const char* version();
 
-/// Sets the number of intra-op threads used by evaluation and rendering (process wide).
-/// n <= 0 restores the default: MATGRAPH_NUM_THREADS if set, else the hardware concurrency.
+/// Sets the number of intra-op threads used by evaluation and rendering. Process wide: this is
+/// ATen's one intra-op pool, shared by every thread and every library in the process that uses
+/// torch. n <= 0 restores the default: MATGRAPH_NUM_THREADS if set, else the hardware concurrency.
+/// To change it for one piece of work only, use ScopedNumThreads.
 MATGRAPH_API void set_num_threads(int n);
 /// The number of intra-op threads currently in use.
 MATGRAPH_API int num_threads();
+
+/// Sets the intra-op thread count for its own lifetime and restores the previous count when
+/// destroyed (also when an exception unwinds the scope). n <= 0 changes nothing. The count is still
+/// ATen's process-wide setting while the object lives: two threads holding scopes with different
+/// counts at the same time see whichever was set last. Not copyable or movable.
+class MATGRAPH_API ScopedNumThreads {
+ public:
+  explicit ScopedNumThreads(int n);
+  ~ScopedNumThreads();
+  ScopedNumThreads(const ScopedNumThreads&) = delete;
+  ScopedNumThreads& operator=(const ScopedNumThreads&) = delete;
+
+ private:
+  int previous_ = 0;  // 0: nothing to restore
+};
 /// Applies the default thread setting and glibc malloc tuning (large blocks stay in the heap;
 /// opt out with MATGRAPH_MALLOC_TUNING=0) once; called by every entry point that computes.
 MATGRAPH_API void ensure_runtime();

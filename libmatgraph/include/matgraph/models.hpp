@@ -211,7 +211,7 @@ struct TrainOptions {
   /// the full one (a time budget).
   std::int64_t max_steps = 0;
   std::uint64_t seed = 0;
-  int threads = 0;           ///< intra-op threads (0: every core)
+  int threads = 0;           ///< intra-op threads for this call, restored after (0: keep the caller's set_num_threads setting)
   ModelConfig config;        ///< sizes of a new model (ignored when `out` already holds one)
   std::string command;       ///< recorded in config.json (how it was trained)
   /// Data-parallel hook: called with every gradient after backward, before clipping; an

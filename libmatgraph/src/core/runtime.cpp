@@ -53,6 +53,17 @@ int num_threads() {
   return at::get_num_threads();
 }
 
+ScopedNumThreads::ScopedNumThreads(int n) {
+  if (n <= 0) return;
+  ensure_runtime();  // so that the count restored later is the configured one, not ATen's initial one
+  previous_ = at::get_num_threads();
+  if (previous_ != n) at::set_num_threads(n);
+}
+
+ScopedNumThreads::~ScopedNumThreads() {
+  if (previous_ > 0 && at::get_num_threads() != previous_) at::set_num_threads(previous_);
+}
+
 void ensure_runtime() {
   std::call_once(g_malloc_once, tune_malloc);
   if (!g_configured.exchange(true)) at::set_num_threads(default_threads());

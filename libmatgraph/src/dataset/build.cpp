@@ -2,7 +2,6 @@
 // filter, statistics, topology split), then the shard's units (one per base graph: augment,
 // evaluate, render, de-duplicate, encode, caption, write a part), in worker threads.
 #include <ATen/ATen.h>
-#include <ATen/Parallel.h>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
@@ -16,8 +15,8 @@
 #include <limits>
 #include <mutex>
 #include <set>
-#include <thread>
 
+#include "core/workers.hpp"
 #include "dataset/internal.hpp"
 #include "matgraph/encode.hpp"
 #include "matgraph/eval.hpp"
@@ -84,50 +83,52 @@ void check_options(const DatasetOptions& o) {
   if (o.batch < 1 || o.batch > 1024) throw Error(fmt::format("dataset build: batch {} outside 1..1024", o.batch));
 }
 
-Plan prepare(const DatasetOptions& o) {
-  Plan p;
-  p.bases = load_base_graphs(o.sources, &p.problems, o.lenient_sbs);
-  const std::int64_t unreadable = static_cast<std::int64_t>(p.problems.size());
-  std::int64_t lenient = 0, cleaned = 0, with_switches = 0, split = 0, within = 0, dropped_outputs = 0, pruned = 0,
-               levels = 0;
-  for (const auto& b : p.bases) lenient += b.lenient ? 1 : 0;
-  std::vector<std::vector<Prepared>> per_base(p.bases.size());
-  for (std::size_t i = 0; i < p.bases.size(); ++i) {
-    BaseGraph& b = p.bases[i];
-    try {
-      CleanupStats cs = clean_graph(b.graph);
-      dropped_outputs += cs.dropped_outputs;
-      pruned += cs.pruned_nodes;
-      levels += cs.pruned_normal_levels;
-    } catch (const Error& e) {
-      p.problems.push_back({b.source, e.what()});
-      continue;
-    }
-    ++cleaned;
-    SplitOptions so = o.split;
-    so.seed = mix(o.seed, fnv1a(b.id));
-    if (!switches_of(b.graph).empty()) ++with_switches;
-    std::vector<SplitGraph> parts;
-    try {
-      parts = split_switches(b.graph, so);
-    } catch (const Error& e) {
-      p.problems.push_back({b.source, fmt::format("switch split: {}", e.what())});
-      continue;
-    }
-    split += static_cast<std::int64_t>(parts.size());
-    for (auto& s : parts) {
-      Prepared pr;
-      pr.size = graph_size(s.graph);
-      if (!o.limits.admits(pr.size)) continue;
-      ++within;
-      pr.topology = topology_id(s.graph);
-      pr.variant = s.label;
-      pr.graph = std::move(s.graph);
-      p.stats.add(pr.graph);
-      per_base[i].push_back(std::move(pr));
-    }
+// What the preparation of all base graphs counted (the build record lists them).
+struct PrepareCounts {
+  std::int64_t cleaned = 0, with_switches = 0, split = 0, within = 0, dropped_outputs = 0, pruned = 0, levels = 0;
+};
+
+// Cleans base graph b and splits its switches; returns the split graphs within the size limits
+// (recording a problem and returning none when the graph cannot be used).
+std::vector<Prepared> prepare_base(const DatasetOptions& o, BaseGraph& b, Plan& p, PrepareCounts& n) {
+  std::vector<Prepared> out;
+  try {
+    CleanupStats cs = clean_graph(b.graph);
+    n.dropped_outputs += cs.dropped_outputs;
+    n.pruned += cs.pruned_nodes;
+    n.levels += cs.pruned_normal_levels;
+  } catch (const Error& e) {
+    p.problems.push_back({b.source, e.what()});
+    return out;
   }
-  // Hold out whole topologies: sorted by a seeded hash, the first val_fraction of them.
+  ++n.cleaned;
+  SplitOptions so = o.split;
+  so.seed = mix(o.seed, fnv1a(b.id));
+  if (!switches_of(b.graph).empty()) ++n.with_switches;
+  std::vector<SplitGraph> parts;
+  try {
+    parts = split_switches(b.graph, so);
+  } catch (const Error& e) {
+    p.problems.push_back({b.source, fmt::format("switch split: {}", e.what())});
+    return out;
+  }
+  n.split += static_cast<std::int64_t>(parts.size());
+  for (auto& s : parts) {
+    Prepared pr;
+    pr.size = graph_size(s.graph);
+    if (!o.limits.admits(pr.size)) continue;
+    ++n.within;
+    pr.topology = topology_id(s.graph);
+    pr.variant = s.label;
+    pr.graph = std::move(s.graph);
+    p.stats.add(pr.graph);
+    out.push_back(std::move(pr));
+  }
+  return out;
+}
+
+// Holds out whole topologies: sorted by a seeded hash, the first val_fraction of them.
+std::set<std::string> validation_topologies(const DatasetOptions& o, const std::vector<std::vector<Prepared>>& per_base, Plan& p) {
   std::set<std::string> topo;
   for (const auto& v : per_base)
     for (const auto& pr : v) topo.insert(pr.topology);
@@ -141,6 +142,19 @@ Plan prepare(const DatasetOptions& o) {
   for (std::size_t i = 0; i < n_val; ++i) val.insert(order[i].second);
   p.topologies = static_cast<std::int64_t>(order.size());
   p.val_topologies = static_cast<std::int64_t>(n_val);
+  return val;
+}
+
+Plan prepare(const DatasetOptions& o) {
+  Plan p;
+  p.bases = load_base_graphs(o.sources, &p.problems, o.lenient_sbs);
+  const std::int64_t unreadable = static_cast<std::int64_t>(p.problems.size());
+  std::int64_t lenient = 0;
+  for (const auto& b : p.bases) lenient += b.lenient ? 1 : 0;
+  PrepareCounts n;
+  std::vector<std::vector<Prepared>> per_base(p.bases.size());
+  for (std::size_t i = 0; i < p.bases.size(); ++i) per_base[i] = prepare_base(o, p.bases[i], p, n);
+  const std::set<std::string> val = validation_topologies(o, per_base, p);
 
   for (std::size_t i = 0; i < p.bases.size(); ++i) {
     if (per_base[i].empty()) continue;
@@ -154,13 +168,13 @@ Plan prepare(const DatasetOptions& o) {
   p.counts["source files"] = static_cast<std::int64_t>(p.bases.size()) + unreadable;
   p.counts["imported"] = static_cast<std::int64_t>(p.bases.size());
   p.counts["imported leniently"] = lenient;
-  p.counts["with a PBR output"] = cleaned;
-  p.counts["dropped outputs"] = dropped_outputs;
-  p.counts["pruned nodes"] = pruned;
-  p.counts["pruned normal-branch levels"] = levels;
-  p.counts["graphs with switches"] = with_switches;
-  p.counts["after switch split"] = split;
-  p.counts["within size limits"] = within;
+  p.counts["with a PBR output"] = n.cleaned;
+  p.counts["dropped outputs"] = n.dropped_outputs;
+  p.counts["pruned nodes"] = n.pruned;
+  p.counts["pruned normal-branch levels"] = n.levels;
+  p.counts["graphs with switches"] = n.with_switches;
+  p.counts["after switch split"] = n.split;
+  p.counts["within size limits"] = n.within;
   p.counts["topologies"] = p.topologies;
   p.counts["validation topologies"] = p.val_topologies;
   return p;
@@ -227,134 +241,177 @@ struct UnitResult {
   std::int64_t samples = 0, train = 0, val = 0, variations = 0;
 };
 
+// A part's counts, in the order its summary lists them.
+constexpr const char* kUnitCounts[] = {"split graphs rendered", "split duplicates", "variations rendered", "dropped non-finite",
+                                       "dropped degenerate", "dropped duplicates", "kept"};
+
+// What a unit collects while its graphs are built.
+struct UnitState {
+  std::map<std::string, std::int64_t> c;  // kUnitCounts
+  std::vector<json> lines_train, lines_val;
+  std::vector<at::Tensor> cond_train, cond_val, img_train, img_val;
+  FeatureBank kept_features;  // dedup features of kept samples
+  FeatureBank split_first;    // dedup features of each kept split graph's own values
+  json graphs = json::array();
+  UnitState() {
+    for (const char* k : kUnitCounts) c[k] = 0;
+  }
+};
+
 // Everything about one unit, from augmentation to its files.
 class UnitBuilder {
  public:
   UnitBuilder(const DatasetOptions& o, const Plan& p, const Encoder& enc, const std::string& settings_hash)
       : o_(o), p_(p), enc_(enc), hash_(settings_hash) {}
 
+  using Tick = std::function<bool(std::int64_t, std::int64_t)>;
+
   // Returns false if cancelled (nothing written). `tick(variations)` reports progress and returns
   // false to cancel.
-  bool build(const Unit& u, const std::function<bool(std::int64_t, std::int64_t)>& tick, UnitResult& res) const {
+  bool build(const Unit& u, const Tick& tick, UnitResult& res) const {
     const auto t0 = std::chrono::steady_clock::now();
     const std::uint64_t unit_seed = mix(o_.seed, fnv1a(u.base->id));
-    std::map<std::string, std::int64_t> c;
-    for (const char* k : {"split graphs rendered", "split duplicates", "variations rendered", "dropped non-finite",
-                          "dropped degenerate", "dropped duplicates", "kept"})
-      c[k] = 0;
-    std::vector<json> lines_train, lines_val;
-    std::vector<at::Tensor> cond_train, cond_val, img_train, img_val;
-    FeatureBank kept_features;  // dedup features of kept samples
-    FeatureBank split_first;    // dedup features of each kept split graph's own values
-    json graphs = json::array();
+    UnitState s;
+    for (std::size_t k = 0; k < u.graphs.size(); ++k)
+      if (!build_graph(u, k, unit_seed, tick, s)) return false;
+    write_part(u, s, t0, res);
+    return true;
+  }
+
+ private:
+  // The variations of split graph k in batches: augment, evaluate, render, filter, keep.
+  bool build_graph(const Unit& u, std::size_t k, std::uint64_t unit_seed, const Tick& tick, UnitState& s) const {
+    const Prepared& pr = u.graphs[k];
+    Evaluator ev(pr.graph);
     EvalOptions eo;
     eo.resolution = o_.resolution;
-
-    for (std::size_t k = 0; k < u.graphs.size(); ++k) {
-      const Prepared& pr = u.graphs[k];
-      Evaluator ev(pr.graph);
-      std::int64_t kept_here = 0;
-      bool split_dup = false;
-      for (int start = 0; start < o_.variations && !split_dup; start += o_.batch) {
-        const int n = std::min(o_.batch, o_.variations - start);
-        // One random-seed offset per batch (the graph's own values keep theirs).
-        const std::int64_t offset =
-            o_.vary_seeds ? static_cast<std::int64_t>(mix(unit_seed, mix(k + 1, 0xB47C400ull + static_cast<std::uint64_t>(start))) % 1000000) : 0;
-        std::vector<Graph> vars;
-        for (int i = 0; i < n; ++i) {
-          const int v = start + i;
-          vars.push_back(v == 0 ? pr.graph
-                                : offset_seeds(augment(pr.graph, p_.stats, o_.augment, mix(unit_seed, mix(k + 1, static_cast<std::uint64_t>(v)))),
-                                               offset));
-        }
-        Maps maps;
-        at::Tensor img;
-        {
-          at::NoGradGuard ng;
-          maps = ev.evaluate(eo, stack_parameters(vars)).with_defaults(n, o_.resolution);
-          img = render(maps);
-        }
-        c["variations rendered"] += n;
-        at::Tensor feat = at::cat({maps.basecolor, maps.normal, maps.roughness, maps.metallic}, 1).to(at::kFloat);
-        // Maps compared at the build resolution (area-averaged down to 128 px at most, for memory).
-        const std::int64_t dr = std::min<std::int64_t>(o_.resolution, 128);
-        if (feat.size(-1) != dr) feat = at::adaptive_avg_pool2d(feat, {dr, dr});
-        feat = feat.flatten(1);  // n x 8 dr^2
-        std::vector<std::int64_t> keep;
-        for (int i = 0; i < n; ++i) {
-          const int v = start + i;
-          at::Tensor f = feat.narrow(0, i, 1);
-          if (!at::isfinite(f).all().item<bool>() || !at::isfinite(img.narrow(0, i, 1)).all().item<bool>()) {
-            ++c["dropped non-finite"];
-            continue;
-          }
-          if (degenerate(maps, img, i)) {
-            ++c["dropped degenerate"];
-            continue;
-          }
-          if (v == 0) {  // the split graph itself: a duplicate of another split graph drops the whole split
-            if (o_.dedup_threshold > 0.0 && split_first.min_mse(f) < o_.dedup_threshold) {
-              ++c["split duplicates"];
-              split_dup = true;
-              break;
-            }
-            split_first.add(f);
-          }
-          if (o_.dedup_threshold > 0.0 && kept_features.min_mse(f) < o_.dedup_threshold) {
-            ++c["dropped duplicates"];
-            continue;
-          }
-          kept_features.add(f);
-          keep.push_back(i);
-        }
-        if (!keep.empty()) {
-          at::Tensor idx = at::tensor(keep, at::kLong);
-          at::Tensor kimg = img.index_select(0, idx).to(at::kFloat);
-          at::Tensor cond = enc_.encode(kimg);
-          at::Tensor small = resize_image(kimg, o_.image_resolution);
-          small = at::round(at::clamp(small, 0.0, 1.0) * 255.0).to(at::kByte);
-          for (std::size_t j = 0; j < keep.size(); ++j) {
-            const int i = static_cast<int>(keep[j]), v = start + i;
-            json line;
-            line["id"] = fmt::format("{}/{}/{}", u.base->id, k, v);
-            line["base_id"] = u.base->id;
-            line["topology_id"] = pr.topology;
-            line["split"] = pr.val ? "val" : "train";
-            line["variant"] = pr.variant;
-            line["variation"] = v;
-            line["caption"] = caption(*u.base, maps, i);
-            line["graph"] = json::parse(vars[static_cast<std::size_t>(i)].to_json());
-            (pr.val ? lines_val : lines_train).push_back(std::move(line));
-            (pr.val ? cond_val : cond_train).push_back(cond.narrow(0, static_cast<std::int64_t>(j), 1));
-            (pr.val ? img_val : img_train).push_back(small.narrow(0, static_cast<std::int64_t>(j), 1));
-            ++kept_here;
-          }
-        }
-        if (!tick(n, static_cast<std::int64_t>(keep.size()))) return false;
+    std::int64_t kept_here = 0;
+    bool split_dup = false;
+    for (int start = 0; start < o_.variations && !split_dup; start += o_.batch) {
+      const int n = std::min(o_.batch, o_.variations - start);
+      const std::vector<Graph> vars = variations(pr, k, start, n, unit_seed);
+      Maps maps;
+      at::Tensor img;
+      {
+        at::NoGradGuard ng;
+        maps = ev.evaluate(eo, stack_parameters(vars)).with_defaults(n, o_.resolution);
+        img = render(maps);
       }
-      if (!split_dup) ++c["split graphs rendered"];
-      std::map<std::string, int> types;
-      for (const Node& nd : pr.graph.nodes()) ++types[nd.type];
-      json gj;
-      gj["topology_id"] = pr.topology;
-      gj["variant"] = pr.variant;
-      gj["split"] = pr.val ? "val" : "train";
-      gj["nodes"] = pr.size.nodes;
-      gj["edges"] = pr.size.edges;
-      gj["slots"] = pr.size.slots;
-      gj["param_scalars"] = param_scalars(pr.graph);
-      gj["types"] = types;
-      gj["samples"] = kept_here;
-      graphs.push_back(std::move(gj));
+      s.c["variations rendered"] += n;
+      const std::vector<std::int64_t> keep = select(maps, img, start, n, s, split_dup);
+      if (!keep.empty()) kept_here += store(u, k, vars, maps, img, start, keep, s);
+      if (!tick(n, static_cast<std::int64_t>(keep.size()))) return false;
     }
+    if (!split_dup) ++s.c["split graphs rendered"];
+    s.graphs.push_back(graph_summary(pr, kept_here));
+    return true;
+  }
 
+  // Variations start .. start + n - 1 of split graph k (variation 0: the graph itself).
+  std::vector<Graph> variations(const Prepared& pr, std::size_t k, int start, int n, std::uint64_t unit_seed) const {
+    // One random-seed offset per batch (the graph's own values keep theirs).
+    const std::int64_t offset =
+        o_.vary_seeds ? static_cast<std::int64_t>(mix(unit_seed, mix(k + 1, 0xB47C400ull + static_cast<std::uint64_t>(start))) % 1000000) : 0;
+    std::vector<Graph> vars;
+    for (int i = 0; i < n; ++i) {
+      const int v = start + i;
+      vars.push_back(v == 0 ? pr.graph
+                            : offset_seeds(augment(pr.graph, p_.stats, o_.augment, mix(unit_seed, mix(k + 1, static_cast<std::uint64_t>(v)))),
+                                           offset));
+    }
+    return vars;
+  }
+
+  // The batch indices to keep: finite, not degenerate, not a duplicate. Sets split_dup (and stops)
+  // when the split graph itself duplicates an earlier split graph.
+  std::vector<std::int64_t> select(const Maps& maps, const at::Tensor& img, int start, int n, UnitState& s, bool& split_dup) const {
+    at::Tensor feat = at::cat({maps.basecolor, maps.normal, maps.roughness, maps.metallic}, 1).to(at::kFloat);
+    // Maps compared at the build resolution (area-averaged down to 128 px at most, for memory).
+    const std::int64_t dr = std::min<std::int64_t>(o_.resolution, 128);
+    if (feat.size(-1) != dr) feat = at::adaptive_avg_pool2d(feat, {dr, dr});
+    feat = feat.flatten(1);  // n x 8 dr^2
+    std::vector<std::int64_t> keep;
+    for (int i = 0; i < n; ++i) {
+      const int v = start + i;
+      at::Tensor f = feat.narrow(0, i, 1);
+      if (!at::isfinite(f).all().item<bool>() || !at::isfinite(img.narrow(0, i, 1)).all().item<bool>()) {
+        ++s.c["dropped non-finite"];
+        continue;
+      }
+      if (degenerate(maps, img, i)) {
+        ++s.c["dropped degenerate"];
+        continue;
+      }
+      if (v == 0) {  // the split graph itself: a duplicate of another split graph drops the whole split
+        if (o_.dedup_threshold > 0.0 && s.split_first.min_mse(f) < o_.dedup_threshold) {
+          ++s.c["split duplicates"];
+          split_dup = true;
+          break;
+        }
+        s.split_first.add(f);
+      }
+      if (o_.dedup_threshold > 0.0 && s.kept_features.min_mse(f) < o_.dedup_threshold) {
+        ++s.c["dropped duplicates"];
+        continue;
+      }
+      s.kept_features.add(f);
+      keep.push_back(i);
+    }
+    return keep;
+  }
+
+  // Encodes and captions the kept samples of a batch into the unit's lists; returns how many.
+  std::int64_t store(const Unit& u, std::size_t k, const std::vector<Graph>& vars, const Maps& maps, const at::Tensor& img,
+                     int start, const std::vector<std::int64_t>& keep, UnitState& s) const {
+    const Prepared& pr = u.graphs[k];
+    at::Tensor idx = at::tensor(keep, at::kLong);
+    at::Tensor kimg = img.index_select(0, idx).to(at::kFloat);
+    at::Tensor cond = enc_.encode(kimg);
+    at::Tensor small = resize_image(kimg, o_.image_resolution);
+    small = at::round(at::clamp(small, 0.0, 1.0) * 255.0).to(at::kByte);
+    for (std::size_t j = 0; j < keep.size(); ++j) {
+      const int i = static_cast<int>(keep[j]), v = start + i;
+      json line;
+      line["id"] = fmt::format("{}/{}/{}", u.base->id, k, v);
+      line["base_id"] = u.base->id;
+      line["topology_id"] = pr.topology;
+      line["split"] = pr.val ? "val" : "train";
+      line["variant"] = pr.variant;
+      line["variation"] = v;
+      line["caption"] = caption(*u.base, maps, i);
+      line["graph"] = json::parse(vars[static_cast<std::size_t>(i)].to_json());
+      (pr.val ? s.lines_val : s.lines_train).push_back(std::move(line));
+      (pr.val ? s.cond_val : s.cond_train).push_back(cond.narrow(0, static_cast<std::int64_t>(j), 1));
+      (pr.val ? s.img_val : s.img_train).push_back(small.narrow(0, static_cast<std::int64_t>(j), 1));
+    }
+    return static_cast<std::int64_t>(keep.size());
+  }
+
+  static json graph_summary(const Prepared& pr, std::int64_t samples) {
+    std::map<std::string, int> types;
+    for (const Node& nd : pr.graph.nodes()) ++types[nd.type];
+    json gj;
+    gj["topology_id"] = pr.topology;
+    gj["variant"] = pr.variant;
+    gj["split"] = pr.val ? "val" : "train";
+    gj["nodes"] = pr.size.nodes;
+    gj["edges"] = pr.size.edges;
+    gj["slots"] = pr.size.slots;
+    gj["param_scalars"] = param_scalars(pr.graph);
+    gj["types"] = types;
+    gj["samples"] = samples;
+    return gj;
+  }
+
+  // Writes the part's samples (.jsonl), tensors (.safetensors) and, last, its summary (.json).
+  void write_part(const Unit& u, UnitState& s, std::chrono::steady_clock::time_point t0, UnitResult& res) const {
     // Train samples first, then validation ones, so a reader maps split indices by counts.
-    std::vector<json> lines = std::move(lines_train);
-    for (auto& l : lines_val) lines.push_back(std::move(l));
-    std::vector<at::Tensor> conds = std::move(cond_train), imgs = std::move(img_train);
-    conds.insert(conds.end(), cond_val.begin(), cond_val.end());
-    imgs.insert(imgs.end(), img_val.begin(), img_val.end());
-    c["kept"] = static_cast<std::int64_t>(lines.size());
+    std::vector<json> lines = std::move(s.lines_train);
+    for (auto& l : s.lines_val) lines.push_back(std::move(l));
+    std::vector<at::Tensor> conds = std::move(s.cond_train), imgs = std::move(s.img_train);
+    conds.insert(conds.end(), s.cond_val.begin(), s.cond_val.end());
+    imgs.insert(imgs.end(), s.img_val.begin(), s.img_val.end());
+    s.c["kept"] = static_cast<std::int64_t>(lines.size());
 
     const std::string stem = (fs::path(o_.out) / part_stem(u.index, u.base->id)).string();
     std::string text;
@@ -364,9 +421,9 @@ class UnitBuilder {
       write_safetensors(stem + ".safetensors", {{"condition", at::cat(conds, 0).contiguous()}, {"image", at::cat(imgs, 0).contiguous()}},
                         {{"format", "matgraph.dataset.part"}});
     res.samples = static_cast<std::int64_t>(lines.size());
-    res.val = static_cast<std::int64_t>(lines_val.size());
+    res.val = static_cast<std::int64_t>(s.lines_val.size());
     res.train = res.samples - res.val;
-    res.variations = c["variations rendered"];
+    res.variations = s.c["variations rendered"];
     json part;
     part["settings_hash"] = hash_;
     part["unit"] = u.index;
@@ -378,18 +435,14 @@ class UnitBuilder {
     part["train"] = res.train;
     part["val"] = res.val;
     json cj = json::object();
-    for (const char* k : {"split graphs rendered", "split duplicates", "variations rendered", "dropped non-finite",
-                          "dropped degenerate", "dropped duplicates", "kept"})
-      cj[k] = c[k];
+    for (const char* k : kUnitCounts) cj[k] = s.c[k];
     part["counts"] = cj;
-    part["graphs"] = graphs;
+    part["graphs"] = s.graphs;
     part["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     write_text_atomic(stem + ".json", part.dump(1));  // written last: marks the unit done
     res.part = std::move(part);
-    return true;
   }
 
- private:
   static std::int64_t param_scalars(const Graph& g) {
     std::int64_t n = 0;
     for (const Node& nd : g.nodes()) {
@@ -484,15 +537,9 @@ void read_counts(const json& m, DatasetCounts& res) {
 
 }  // namespace dataset_detail
 
-DatasetCounts build_dataset(const DatasetOptions& opts) {
-  const auto t0 = std::chrono::steady_clock::now();
-  check_options(opts);
-  auto enc = make_encoder(opts.encoder);
-  Plan plan = prepare(opts);
-  if (plan.units.empty()) throw Error("dataset build: no usable base graph in the sources (see the problems listed in the log)");
-  const json settings = settings_of(opts, plan, *enc);
-  const std::string hash = fmt::format("{:016x}", fnv1a(settings.dump()));
+namespace {
 
+json build_record(const DatasetOptions& opts, const Plan& plan, const json& settings, const std::string& hash) {
   json build;
   build["format"] = "matgraph.dataset.build";
   build["settings"] = settings;
@@ -506,7 +553,12 @@ DatasetCounts build_dataset(const DatasetOptions& opts) {
   json unit_list = json::array();
   for (const auto& u : plan.units) unit_list.push_back({{"index", u.index}, {"base_id", u.base->id}});
   build["units"] = unit_list;
+  return build;
+}
 
+// Creates the output folder and its build record, or checks that the folder holds this very build
+// (same settings and shard) so that an interrupted run resumes.
+void claim_folder(const DatasetOptions& opts, const json& settings, const std::string& hash, const json& build) {
   const fs::path out(opts.out);
   std::error_code ec;
   fs::create_directories(out / kPartsDir, ec);
@@ -528,101 +580,114 @@ DatasetCounts build_dataset(const DatasetOptions& opts) {
   } else {
     write_text_atomic(build_path, build.dump(1));
   }
+}
 
-  // The shard's units, and those already done by an earlier, interrupted run.
+// The shard's units: those still to build, and the parts an earlier, interrupted run finished.
+struct Shard {
   std::vector<const Unit*> todo;
   std::map<std::int64_t, json> done;
   std::int64_t var_total = 0, var_done = 0, samples_done = 0;
-  std::int64_t shard_units = 0;
+  std::int64_t units = 0;
+};
+
+Shard scan_shard(const DatasetOptions& opts, const Plan& plan, const std::string& hash) {
+  const fs::path out(opts.out);
+  Shard s;
   for (const auto& u : plan.units) {
     if (u.index % opts.shard_count != opts.shard_index) continue;
-    ++shard_units;
+    ++s.units;
     const std::int64_t vars = static_cast<std::int64_t>(u.graphs.size()) * opts.variations;
-    var_total += vars;
+    s.var_total += vars;
     const std::string marker = (out / (part_stem(u.index, u.base->id) + ".json")).string();
     if (fs::exists(marker)) {
       try {
         json pj = read_json_file(marker);
         if (pj.value("settings_hash", "") == hash) {
-          var_done += pj["counts"]["variations rendered"].get<std::int64_t>();
-          samples_done += pj["samples"].get<std::int64_t>();
-          done[u.index] = std::move(pj);
+          s.var_done += pj["counts"]["variations rendered"].get<std::int64_t>();
+          s.samples_done += pj["samples"].get<std::int64_t>();
+          s.done[u.index] = std::move(pj);
           continue;
         }
       } catch (const Error&) {
       }
     }
-    todo.push_back(&u);
+    s.todo.push_back(&u);
   }
-  if (!done.empty()) logger()->info("dataset build: resuming, {} of {} units already built", done.size(), shard_units);
+  if (!s.done.empty()) logger()->info("dataset build: resuming, {} of {} units already built", s.done.size(), s.units);
+  return s;
+}
 
+// Builds the units still to do on opts.jobs workers, adding their parts to shard.done; stops early
+// when the progress callback says so.
+void build_units(const DatasetOptions& opts, const Plan& plan, const Encoder& enc, const std::string& hash, Shard& shard,
+                 std::chrono::steady_clock::time_point t0) {
   DatasetProgress prog;
-  prog.units_total = shard_units;
-  prog.units_done = static_cast<std::int64_t>(done.size());
-  prog.variations_total = var_total;
-  prog.variations_done = var_done;
-  prog.samples = samples_done;
+  prog.units_total = shard.units;
+  prog.units_done = static_cast<std::int64_t>(shard.done.size());
+  prog.variations_total = shard.var_total;
+  prog.variations_done = shard.var_done;
+  prog.samples = shard.samples_done;
   std::mutex mu;
   std::atomic<bool> stop{false};
-  std::atomic<std::size_t> next{0};
-  std::exception_ptr failure;
-  UnitBuilder ub(opts, plan, *enc, hash);
-
-  // One intra-op thread per worker whatever the job count, so results do not depend on it.
-  const int old_threads = at::get_num_threads();
-  at::set_num_threads(1);
-  auto worker = [&]() {
-    for (;;) {
-      if (stop) return;
-      const std::size_t i = next.fetch_add(1);
-      if (i >= todo.size()) return;
-      const Unit& u = *todo[i];
-      try {
-        UnitResult r;
-        auto tick = [&](std::int64_t vars, std::int64_t kept) {
-          std::lock_guard<std::mutex> lock(mu);
-          prog.variations_done += vars;
-          prog.samples += kept;
-          prog.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-          if (stop) return false;
-          if (opts.progress && !opts.progress(prog)) stop = true;
-          return !stop.load();
-        };
-        if (!ub.build(u, tick, r)) return;
+  UnitBuilder ub(opts, plan, enc, hash);
+  auto elapsed = [&t0] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  // (for_each_parallel gives every worker one intra-op thread whatever the job count, so results
+  // do not depend on it)
+  core_detail::for_each_parallel(shard.todo.size(), opts.jobs, [&](std::size_t i) {
+    const Unit& u = *shard.todo[i];
+    try {
+      UnitResult r;
+      auto tick = [&](std::int64_t vars, std::int64_t kept) {
         std::lock_guard<std::mutex> lock(mu);
-        done[u.index] = r.part;
-        ++prog.units_done;
-        // Variations a split duplicate skipped never ran: count them as done for the ETA.
-        prog.variations_done += static_cast<std::int64_t>(u.graphs.size()) * opts.variations - r.variations;
-        prog.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        prog.variations_done += vars;
+        prog.samples += kept;
+        prog.elapsed_s = elapsed();
+        if (stop) return false;
         if (opts.progress && !opts.progress(prog)) stop = true;
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mu);
-        if (!failure) failure = std::current_exception();
-        stop = true;
-        return;
-      }
+        return !stop.load();
+      };
+      if (!ub.build(u, tick, r)) return false;
+      std::lock_guard<std::mutex> lock(mu);
+      shard.done[u.index] = r.part;
+      ++prog.units_done;
+      // Variations a split duplicate skipped never ran: count them as done for the ETA.
+      prog.variations_done += static_cast<std::int64_t>(u.graphs.size()) * opts.variations - r.variations;
+      prog.elapsed_s = elapsed();
+      if (opts.progress && !opts.progress(prog)) stop = true;
+      return !stop.load();
+    } catch (...) {
+      stop = true;  // the other workers stop at their next tick
+      throw;
     }
-  };
-  std::vector<std::thread> pool;
-  const int jobs = std::max(1, std::min<int>(opts.jobs, static_cast<int>(std::max<std::size_t>(todo.size(), 1))));
-  for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  at::set_num_threads(old_threads);
-  if (failure) std::rethrow_exception(failure);
+  });
+}
+
+}  // namespace
+
+DatasetCounts build_dataset(const DatasetOptions& opts) {
+  const auto t0 = std::chrono::steady_clock::now();
+  check_options(opts);
+  auto enc = make_encoder(opts.encoder);
+  Plan plan = prepare(opts);
+  if (plan.units.empty()) throw Error("dataset build: no usable base graph in the sources (see the problems listed in the log)");
+  const json settings = settings_of(opts, plan, *enc);
+  const std::string hash = fmt::format("{:016x}", fnv1a(settings.dump()));
+  const json build = build_record(opts, plan, settings, hash);
+  claim_folder(opts, settings, hash, build);
+  Shard shard = scan_shard(opts, plan, hash);
+  build_units(opts, plan, *enc, hash, shard, t0);
 
   DatasetCounts res;
-  res.units_total = shard_units;
-  res.units_done = static_cast<std::int64_t>(done.size());
-  res.complete = res.units_done == shard_units;
+  res.units_total = shard.units;
+  res.units_done = static_cast<std::int64_t>(shard.done.size());
+  res.complete = res.units_done == shard.units;
   res.cancelled = !res.complete;
   res.problems = plan.problems;
   std::vector<json> parts;
-  for (auto& [i, pj] : done) parts.push_back(pj);
+  for (auto& [i, pj] : shard.done) parts.push_back(pj);
   json m = make_manifest(build, parts, res.complete && opts.shard_count == 1);
   read_counts(m, res);
-  if (res.complete) write_text_atomic((out / kManifest).string(), m.dump(1));
+  if (res.complete) write_text_atomic((fs::path(opts.out) / kManifest).string(), m.dump(1));
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;
 }

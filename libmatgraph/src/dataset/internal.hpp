@@ -8,26 +8,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/hash.hpp"
 #include "matgraph/dataset.hpp"
 #include "matgraph/io.hpp"
 
 namespace matgraph::dataset_detail {
 
-/// FNV-1a 64-bit hash, chained with `h`.
-inline std::uint64_t fnv1a(const std::string& s, std::uint64_t h = 1469598103934665603ull) {
-  for (unsigned char c : s) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  return h;
-}
-/// A well-mixed 64-bit value from two (splitmix64 of their combination).
-inline std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
-  std::uint64_t z = a ^ (b + 0x9E3779B97F4A7C15ull + (a << 6) + (a >> 2));
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
+using core_detail::fnv1a;  // FNV-1a 64-bit hash, chained with its second argument
+using core_detail::mix;    // a well-mixed 64-bit value from two
 
 /// A platform-independent random source (std distributions differ across standard libraries).
 class Rng {

@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "core/hash.hpp"
 #include "encode/internal.hpp"
 #include "matgraph/losses.hpp"
 
@@ -30,17 +31,9 @@ constexpr double kColourWeight = 0.9, kHistWeight = 0.5, kEnergyWeight = 0.65, k
 // everywhere regardless of the torch version's generators.
 std::vector<float> fixed_normals(std::size_t n, std::uint64_t seed) {
   std::vector<float> out(n);
-  std::uint64_t s = seed;
-  auto next = [&s]() {
-    s += 0x9E3779B97F4A7C15ull;
-    std::uint64_t z = s;
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    return (static_cast<double>(z >> 11) + 0.5) / 9007199254740992.0;
-  };
+  core_detail::SplitMix64 rng(seed);
   for (std::size_t i = 0; i < n; i += 2) {
-    const double u1 = next(), u2 = next();
+    const double u1 = rng.uniform(), u2 = rng.uniform();
     const double r = std::sqrt(-2.0 * std::log(u1));
     out[i] = static_cast<float>(r * std::cos(6.283185307179586 * u2));
     if (i + 1 < n) out[i + 1] = static_cast<float>(r * std::sin(6.283185307179586 * u2));

@@ -1,6 +1,7 @@
 #include <ATen/ATen.h>
 #include <fmt/format.h>
 
+#include "core/hash.hpp"
 #include "matgraph/eval.hpp"
 
 namespace matgraph {
@@ -26,11 +27,9 @@ std::int64_t NodeContext::i(const std::string& name) const {
 
 std::int64_t NodeContext::seed() const {
   // splitmix64 of (node seed, graph seed): the graph seed changes every pattern, the node seed each one.
-  std::uint64_t z = static_cast<std::uint64_t>(i("randomseed")) * 0x9E3779B97F4A7C15ull +
-                    static_cast<std::uint64_t>(seed_offset) * 0xBF58476D1CE4E5B9ull + 0x94D049BB133111EBull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  z ^= z >> 31;
+  using namespace core_detail;
+  const std::uint64_t z = mix64(static_cast<std::uint64_t>(i("randomseed")) * kGoldenGamma +
+                                static_cast<std::uint64_t>(seed_offset) * kMixMul1 + kMixMul2);
   return static_cast<std::int64_t>(z & 0x7FFFFFFFull);
 }
 

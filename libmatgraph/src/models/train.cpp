@@ -10,8 +10,8 @@
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <random>
-#include <thread>
 
+#include "core/adam.hpp"
 #include "matgraph/io.hpp"
 #include "models/impl.hpp"
 #include "models/training_data.hpp"
@@ -27,36 +27,21 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-/// AdamW over a part's tensors (decoupled weight decay on matrices only).
-struct AdamW {
+std::vector<at::Tensor> values_of(const std::map<std::string, at::Tensor>& ps) {
+  std::vector<at::Tensor> out;
+  for (const auto& [k, p] : ps) out.push_back(p);
+  return out;
+}
+
+/// AdamW (betas 0.9, 0.99) over a part's tensors, with their names (the saved state's keys) and a
+/// learning-rate multiplier per tensor.
+struct AdamW : core_detail::Adam {
   std::vector<std::string> names;
-  std::vector<at::Tensor> params, m, v;
-  std::int64_t t = 0;
-  explicit AdamW(const std::map<std::string, at::Tensor>& ps) {
-    for (const auto& [k, p] : ps) {
-      names.push_back(k);
-      params.push_back(p);
-      m.push_back(at::zeros_like(p));
-      v.push_back(at::zeros_like(p));
-    }
-  }
   std::vector<double> scale;  // per tensor learning-rate multiplier
-  void step(double lr, double wd) {
-    at::NoGradGuard ng;
-    ++t;
-    const double b1 = 0.9, b2 = 0.99, eps = 1e-8;
-    const double c1 = 1.0 - std::pow(b1, static_cast<double>(t)), c2 = 1.0 - std::pow(b2, static_cast<double>(t));
-    for (std::size_t i = 0; i < params.size(); ++i) {
-      at::Tensor& p = params[i];
-      const at::Tensor& g = p.grad();
-      if (!g.defined()) continue;
-      m[i].mul_(b1).add_(g, 1.0 - b1);
-      v[i].mul_(b2).addcmul_(g, g, 1.0 - b2);
-      const double l = lr * (i < scale.size() ? scale[i] : 1.0);
-      if (wd > 0 && p.dim() >= 2) p.mul_(1.0 - l * wd);
-      p.addcdiv_(m[i], (v[i] / c2).sqrt_().add_(eps), -l / c1);
-    }
+  explicit AdamW(const std::map<std::string, at::Tensor>& ps) : Adam(values_of(ps), {0.9, 0.99, 1e-8, false}) {
+    for (const auto& [k, p] : ps) names.push_back(k);
   }
+  void step(double lr, double wd) { Adam::step(lr, wd, scale); }
 };
 
 struct SavedState {
@@ -222,8 +207,7 @@ TrainReport train(const TrainOptions& o) {
   if (o.epochs < 1 || o.batch < 1 || !(o.lr > 0) || o.validations_per_epoch < 1)
     throw Error("train: epochs, batch, learning rate and validations per epoch must be positive");
   if (o.parts.empty()) throw Error("train: no model part chosen");
-  if (o.threads > 0) set_num_threads(o.threads);
-  else set_num_threads(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  const ScopedNumThreads threads(o.threads);  // for this call only; 0 keeps the caller's setting
 
   Dataset train_ds(o.data, "train");
   Dataset val_ds(o.data, "val");

@@ -1,4 +1,5 @@
 #include "nodes/ops.hpp"
+#include "core/hash.hpp"
 
 #include <cmath>
 #include <limits>
@@ -66,7 +67,7 @@ at::Tensor gaussian_blur(const at::Tensor& img, const at::Tensor& sigma) {
 }
 
 std::vector<double> uniform_table(std::int64_t seed, std::int64_t n) {
-  std::mt19937_64 gen(static_cast<std::uint64_t>(seed) * 0x9E3779B97F4A7C15ull + 0x2545F4914F6CDD1Dull);
+  std::mt19937_64 gen(static_cast<std::uint64_t>(seed) * core_detail::kGoldenGamma + 0x2545F4914F6CDD1Dull);
   std::vector<double> out(static_cast<std::size_t>(n));
   for (auto& x : out) x = static_cast<double>(gen() >> 11) * (1.0 / 9007199254740992.0);
   return out;

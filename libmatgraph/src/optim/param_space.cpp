@@ -1,4 +1,4 @@
-// The normalised parameter space and the Adam update.
+// The normalised parameter space (the Adam update is core/adam.hpp).
 #include <ATen/ATen.h>
 
 #include <algorithm>
@@ -66,29 +66,6 @@ std::vector<at::Tensor> ParamSpace::snapshot() const {
 void ParamSpace::restore(const std::vector<at::Tensor>& s) {
   at::NoGradGuard ng;
   for (std::size_t i = 0; i < u_.size(); ++i) u_[i].copy_(s[i]);
-}
-
-Adam::Adam(std::size_t n, double beta1, double beta2, double eps) : m_(n), v_(n), b1_(beta1), b2_(beta2), eps_(eps) {}
-
-void Adam::step(std::vector<at::Tensor>& leaves, double lr, const std::vector<at::Tensor>& scales) {
-  at::NoGradGuard ng;
-  ++t_;
-  const double c1 = 1.0 - std::pow(b1_, t_), c2 = 1.0 - std::pow(b2_, t_);
-  for (std::size_t i = 0; i < leaves.size(); ++i) {
-    at::Tensor& p = leaves[i];
-    if (!p.grad().defined()) continue;
-    at::Tensor g = at::nan_to_num(p.grad(), 0.0, 0.0, 0.0);
-    if (!m_[i].defined()) {
-      m_[i] = at::zeros_like(p);
-      v_[i] = at::zeros_like(p);
-    }
-    m_[i].mul_(b1_).add_(g, 1.0 - b1_);
-    v_[i].mul_(b2_).addcmul_(g, g, 1.0 - b2_);
-    at::Tensor update = (m_[i] / c1) / ((v_[i] / c2).sqrt() + eps_);
-    if (i < scales.size()) update = update * scales[i];
-    p.sub_(lr * update);
-    p.mutable_grad().zero_();
-  }
 }
 
 }  // namespace matgraph::optim_detail

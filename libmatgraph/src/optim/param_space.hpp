@@ -39,17 +39,4 @@ class ParamSpace {
   std::vector<at::Tensor> u_, lo_, span_, scale_;
 };
 
-/// Adam (Kingma and Ba) over a list of leaves, with the learning rate set per step.
-class Adam {
- public:
-  explicit Adam(std::size_t n, double beta1 = 0.9, double beta2 = 0.999, double eps = 1e-8);
-  /// One update; `scales` (per leaf, may be empty) multiply the learning rate element-wise.
-  void step(std::vector<at::Tensor>& leaves, double lr, const std::vector<at::Tensor>& scales = {});
-
- private:
-  std::vector<at::Tensor> m_, v_;
-  double b1_, b2_, eps_;
-  int t_ = 0;
-};
-
 }  // namespace matgraph::optim_detail

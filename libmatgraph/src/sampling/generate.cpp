@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "core/hash.hpp"
 #include "matgraph/encode.hpp"
 #include "matgraph/io.hpp"
 #include "matgraph/render.hpp"
@@ -42,7 +43,7 @@ GenerateResult generate(const Model& m, const at::Tensor& image, const GenerateO
     so.top_p = o.top_p;
     so.guidance = o.guidance;
     so.param_guidance = o.param_guidance;
-    so.seed = o.seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(round);
+    so.seed = o.seed * core_detail::kGoldenGamma + static_cast<std::uint64_t>(round);
     auto t0 = Clock::now();
     auto samples = sample_graphs(m, prompt, so);
     res.sample_seconds += since(t0);

@@ -1,21 +1,21 @@
 // sample_graphs: the three stages over batches of drafts, then graphs; check_generated.
-#include <ATen/Parallel.h>
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <mutex>
-#include <thread>
 
+#include "core/workers.hpp"
 #include "sampling/internal.hpp"
 
 namespace matgraph {
 
 using namespace sampling_detail;
 
-std::vector<SampledGraph> sample_graphs(const Model& m, const at::Tensor& condition, const SampleOptions& o) {
+namespace {
+
+void check_sample_options(const Model& m, const SampleOptions& o) {
   for (ModelPart p : {ModelPart::Nodes, ModelPart::Edges, ModelPart::Params})
     if (!m.trained(p)) throw ModelError(fmt::format("the model's {} part is not trained", to_string(p)));
   if (o.count < 0) throw Error("sample: count must not be negative");
@@ -29,6 +29,10 @@ std::vector<SampledGraph> sample_graphs(const Model& m, const at::Tensor& condit
     throw Error(fmt::format("sample: {} prefixes for {} samples (give one, or one per sample)", o.prefixes.size(), o.count));
   for (const GraphPrefix& p : o.prefixes)
     if (p.node_types.size() != p.node_depths.size()) throw Error("sample: a prefix has node types and depths of different lengths");
+}
+
+// The condition as (1 or count, condition_dim) floats; undefined when none is given.
+at::Tensor condition_rows(const Model& m, const at::Tensor& condition, const SampleOptions& o) {
   at::Tensor cond;
   if (condition.defined()) {
     cond = condition.to(at::kFloat);
@@ -38,12 +42,21 @@ std::vector<SampledGraph> sample_graphs(const Model& m, const at::Tensor& condit
                                    m.condition_dim(), fmt::join(condition.sizes(), "x")));
     if (!at::isfinite(cond).all().item<bool>()) throw ModelError("sample: the condition holds non-finite values");
   }
+  return cond;
+}
+
+std::vector<Draft> make_drafts(const SampleOptions& o) {
   std::vector<Draft> drafts(static_cast<std::size_t>(o.count));
   for (int i = 0; i < o.count; ++i) {
     std::seed_seq seq{static_cast<std::uint32_t>(o.seed), static_cast<std::uint32_t>(o.seed >> 32), static_cast<std::uint32_t>(i), 0x6d67u};
     drafts[static_cast<std::size_t>(i)].rng.seed(seq);
     if (!o.prefixes.empty()) drafts[static_cast<std::size_t>(i)].prefix = &o.prefixes[o.prefixes.size() == 1 ? 0 : static_cast<std::size_t>(i)];
   }
+  return drafts;
+}
+
+// Runs the three stages over every draft.
+void decode_drafts(const Model& m, const at::Tensor& cond, const SampleOptions& o, std::vector<Draft>& drafts) {
   // Chunks of at most `batch` drafts decode in lockstep; chunks run on one worker thread per core
   // with one intra-op thread each (tiny per-step operations gain nothing from intra-op threads).
   const int workers_max = std::max(1, num_threads());
@@ -76,25 +89,14 @@ std::vector<SampledGraph> sample_graphs(const Model& m, const at::Tensor& condit
       o.timings->params += secs(t3, t4);
     }
   };
-  const int workers = std::min<int>(workers_max, static_cast<int>(chunks.size()));
-  const int old_threads = at::get_num_threads();
-  at::set_num_threads(1);
-  std::atomic<std::size_t> next{0};
-  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(std::max(workers, 1)));
-  auto work = [&](int w) {
-    try {
-      for (std::size_t i; (i = next.fetch_add(1)) < chunks.size();) run_chunk(chunks[i]);
-    } catch (...) {
-      errors[static_cast<std::size_t>(w)] = std::current_exception();
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int w = 1; w < workers; ++w) pool.emplace_back(work, w);
-  work(0);
-  for (auto& t : pool) t.join();
-  at::set_num_threads(old_threads);
-  for (auto& e : errors)
-    if (e) std::rethrow_exception(e);
+  core_detail::for_each_parallel(chunks.size(), workers_max, [&](std::size_t i) {
+    run_chunk(chunks[i]);
+    return true;
+  });
+}
+
+// The drafts' graphs (a draft whose sequences do not make a graph fails here).
+std::vector<SampledGraph> finish_drafts(const Model& m, std::vector<Draft>& drafts) {
   std::vector<SampledGraph> out(drafts.size());
   for (std::size_t i = 0; i < drafts.size(); ++i) {
     Draft& d = drafts[i];
@@ -114,6 +116,16 @@ std::vector<SampledGraph> sample_graphs(const Model& m, const at::Tensor& condit
     if (d.failed) s.error = d.error;
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<SampledGraph> sample_graphs(const Model& m, const at::Tensor& condition, const SampleOptions& o) {
+  check_sample_options(m, o);
+  const at::Tensor cond = condition_rows(m, condition, o);
+  std::vector<Draft> drafts = make_drafts(o);
+  decode_drafts(m, cond, o, drafts);
+  return finish_drafts(m, drafts);
 }
 
 std::string check_generated(const Graph& g, int resolution, Maps* maps_out) {

@@ -2,6 +2,7 @@
 // its connected inputs (identifier -> connRef) and constant funcDatas; `rootnode` is the result.
 // Every node is evaluated at most once (memoised, iterative depth-first), so hostile graphs cost
 // time linear in their size; errors are values, so an untaken `ifelse` branch may fail harmlessly.
+#include "core/hash.hpp"
 #include "sbs/function_graph.hpp"
 
 #include <fmt/format.h>
@@ -31,19 +32,6 @@ struct Entry {
   Value v;
   std::string error;
 };
-
-std::uint64_t splitmix(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
-
-std::uint64_t hash_string(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ull;  // FNV-1a
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
-  return h;
-}
 
 // "const_float3" with prefix "const_float" -> 3; -1 when the name does not match.
 int suffix_width(const std::string& f, const char* prefix) {
@@ -257,7 +245,7 @@ class Evaluator {
         scale = a.v[0];
       }
       use_.rand = true;
-      std::uint64_t h = splitmix(static_cast<std::uint64_t>(ctx_.seed) ^ splitmix(ctx_.salt ^ hash_string(n.uid)));
+      std::uint64_t h = core_detail::splitmix64(static_cast<std::uint64_t>(ctx_.seed) ^ core_detail::splitmix64(ctx_.salt ^ core_detail::fnv1a(n.uid)));
       double u = static_cast<double>(h >> 11) * (1.0 / 9007199254740992.0);  // [0, 1)
       return Value::floats({u * scale});
     }

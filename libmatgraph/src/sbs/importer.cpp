@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "core/hash.hpp"
 #include "matgraph/sbs.hpp"
 #include "sbs/function_graph.hpp"
 #include "sbs/node_mapping.hpp"
@@ -61,12 +62,6 @@ std::string safe_id_part(const std::string& s) {
 std::string lower(std::string s) {
   for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return s;
-}
-
-std::uint64_t fnv(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
-  return h;
 }
 
 class Builder {
@@ -265,7 +260,7 @@ class Builder {
         ctx.inputs = &g_.inputs;
         ctx.sizelog2 = g_.sizelog2;
         ctx.seed = g_.randomseed.value_or(0);
-        ctx.salt = fnv(n.uid + "/" + p.name);
+        ctx.salt = core_detail::fnv1a(n.uid + "/" + p.name);
         FunctionResult r = evaluate_function(p.dyn, ctx, use_);
         if (!r.ok) {
           notes_.push_back(fmt::format("{}: parameter '{}': dynamic value not evaluated ({}); the default is used", label,
@@ -399,7 +394,7 @@ class Builder {
     if (!color && !input_bridge && noise && noise->outputs.size() == 1 && noise->outputs[0].kind == OutputKindRule::Gray) {
       id = add("n" + n.uid, noise->name, noise, n.pos);
       if (const ParamDef* d = noise->find_param("randomseed")) {
-        double seed = static_cast<double>(fnv(n.uid) % 1000);
+        double seed = static_cast<double>(core_detail::fnv1a(n.uid) % 1000);
         for (const auto& p : n.params)
           if (p.name == "randomseed" && !p.dynamic && !p.constant.v.empty()) seed = p.constant.v[0];
         nodes_[id].params["randomseed"] = ParamValue::integer(static_cast<std::int64_t>(std::clamp(seed, d->min, d->max)));
