@@ -196,10 +196,7 @@ std::vector<LogRow> read_log(const std::string& out) {
   return rows;
 }
 
-}  // namespace
-
-TrainReport train(const TrainOptions& o) {
-  const auto t0 = Clock::now();
+void check_train_options(const TrainOptions& o) {
   if (o.data.empty()) throw Error("train: no dataset folder given");
   if (o.out.empty()) throw Error("train: no model folder given");
   if (!(o.condition_lr_scale > 0) || o.condition_lr_scale > 1000) throw Error("train: condition_lr_scale must be in (0, 1000]");
@@ -207,32 +204,233 @@ TrainReport train(const TrainOptions& o) {
   if (o.epochs < 1 || o.batch < 1 || !(o.lr > 0) || o.validations_per_epoch < 1)
     throw Error("train: epochs, batch, learning rate and validations per epoch must be positive");
   if (o.parts.empty()) throw Error("train: no model part chosen");
+}
+
+// The model to train: the one in o.out (which must read the dataset's conditions), or a new one
+// with a vocabulary fitted to (up to 8000 of) the training graphs.
+std::unique_ptr<Model> open_model(const TrainOptions& o, const Dataset& train_ds, const std::vector<std::int64_t>& train_which,
+                                  bool existing) {
+  const json manifest = json::parse(train_ds.manifest_json());
+  const std::string encoder = manifest.at("settings").at("encoder").at("name").get<std::string>();
+  const std::int64_t dim = manifest.at("settings").at("encoder").at("dim").get<std::int64_t>();
+  if (existing) {
+    auto model = std::make_unique<Model>(Model::load(o.out));
+    if (model->encoder() != encoder || model->condition_dim() != dim)
+      throw ModelError(fmt::format("train: the model in '{}' reads '{}' conditions ({}), the dataset has '{}' ({})", o.out, model->encoder(),
+                                   model->condition_dim(), encoder, dim));
+    return model;
+  }
+  // (ranges beyond the vocabulary's are clamped)
+  std::vector<Graph> graphs;
+  for (std::int64_t i : choose_samples(static_cast<std::int64_t>(train_which.size()), 8000, o.seed + 1))
+    graphs.push_back(train_ds.at(train_which[static_cast<std::size_t>(i)]).graph);
+  return std::make_unique<Model>(Vocabulary::fit(graphs), o.config, encoder, dim, o.seed);
+}
+
+// Training of one model part: epochs of shuffled batches, validation at checkpoints (saving the
+// best weights and the resumable state), progress reports.
+class PartTrainer {
+ public:
+  PartTrainer(const TrainOptions& o, Model& m, ModelPart part, const SplitData& train, const SplitData& val, json& info,
+              std::vector<LogRow>& rows, TrainReport& rep, Clock::time_point t0)
+      : o_(o), m_(m), part_(part), train_(train), val_(val), info_(info), rows_(rows), rep_(rep), t0_(t0),
+        epochs_(o.part_epochs.count(part) ? o.part_epochs.at(part) : o.epochs), opt_(m.parameters(part)) {
+    for (const std::string& n : opt_.names) {
+      const bool cond = n.rfind("cond.", 0) == 0 || n.find(".cond.") != std::string::npos;
+      opt_.scale.push_back(cond ? o.condition_lr_scale : 1.0);
+    }
+  }
+
+  // Trains the part and adds it to the report; returns false when the progress callback cancelled.
+  bool run() {
+    SavedState st;
+    if (o_.resume) st = load_state(o_.out, part_, opt_);
+    TrainReport::Part pr;
+    pr.part = part_;
+    pr.epochs = epochs_;
+    pr.train_sequences = static_cast<std::int64_t>(train_.samples.size());
+    pr.val_sequences = static_cast<std::int64_t>(val_.samples.size());
+    pr.skipped = train_.skipped;
+    if (st.done) {
+      logger()->info("train: {} already finished in the saved state", to_string(part_));
+      pr.best_val_loss = st.best;
+      rep_.parts.push_back(pr);
+      return true;
+    }
+    plan_steps();
+    best_ = st.best;
+    step_ = st.step;
+    start_ = step_;
+    for (int epoch = st.epoch; epoch < epochs_ && step_ < stop_at_ && !stop_; ++epoch) run_epoch(epoch);
+    if (!stop_) save_state(o_.out, part_, opt_, {true, true, epochs_, step_, best_});
+    pr.steps = step_;
+    pr.best_val_loss = best_;
+    pr.final_train_loss = running_;
+    pr.seconds = since(tp_);
+    info_["parts"][to_string(part_)]["seconds"] = pr.seconds;
+    rep_.parts.push_back(pr);
+    restore_best();
+    return !stop_;
+  }
+
+ private:
+  std::vector<std::vector<std::int64_t>> batches_of(int epoch) const {
+    return epoch_batches(part_, train_, o_.batch,
+                         o_.seed * 1000003ULL + static_cast<std::uint64_t>(epoch) * 7919ULL + static_cast<std::uint64_t>(part_));
+  }
+
+  // Steps per epoch, the schedule's length and warm-up, the validation checkpoints.
+  void plan_steps() {
+    // Batches per epoch differ slightly with the shuffle (token budget): use the largest count
+    // bound, the first epoch's, and let shorter epochs end early.
+    per_epoch_ = static_cast<std::int64_t>(batches_of(0).size());
+    total_ = per_epoch_ * epochs_;
+    warmup_ = std::min<std::int64_t>(200, std::max<std::int64_t>(1, total_ / 20));
+    for (int k = 1; k <= o_.validations_per_epoch; ++k) checkpoints_.push_back(per_epoch_ * k / o_.validations_per_epoch);
+    stop_at_ = o_.max_steps > 0 ? std::min(total_, o_.max_steps) : total_;
+  }
+
+  double lr_at(std::int64_t s) const {
+    if (s < warmup_) return o_.lr * static_cast<double>(s + 1) / static_cast<double>(warmup_);
+    const double x = static_cast<double>(s - warmup_) / static_cast<double>(std::max<std::int64_t>(1, total_ - warmup_));
+    return o_.lr * (0.1 + 0.9 * 0.5 * (1.0 + std::cos(M_PI * std::min(1.0, x))));
+  }
+
+  void run_epoch(int epoch) {
+    const auto batches = batches_of(epoch);
+    const std::int64_t n_batches = std::min<std::int64_t>(per_epoch_, static_cast<std::int64_t>(batches.size()));
+    for (std::int64_t k = step_ - static_cast<std::int64_t>(epoch) * per_epoch_; k < per_epoch_ && step_ < stop_at_ && !stop_; ++k) {
+      // (a shorter epoch counts its missing steps as done)
+      Batch b = k < n_batches ? make_batch(part_, train_, batches[static_cast<std::size_t>(k)], m_.vocabulary(),
+                                           m_.config().condition_dropout, o_.seed + static_cast<std::uint64_t>(step_) * 31ULL)
+                              : Batch{};
+      if (b.count > 0) train_step(b);
+      ++step_;
+      const std::int64_t in_epoch = step_ - static_cast<std::int64_t>(epoch) * per_epoch_;
+      if (step_ >= stop_at_ || std::find(checkpoints_.begin(), checkpoints_.end(), in_epoch) != checkpoints_.end())
+        checkpoint(epoch, in_epoch);
+      if (o_.progress) report(epoch, in_epoch);
+    }
+  }
+
+  // Loss, gradients (all-reduced and clipped when asked), one AdamW step.
+  void train_step(const Batch& b) {
+    for (const auto& [name, p] : params_)
+      if (p.grad().defined()) p.mutable_grad().zero_();
+    at::Tensor loss = batch_loss(part_, m_, b);
+    loss.backward();
+    std::vector<at::Tensor> grads;
+    for (const auto& [name, p] : params_)
+      if (p.grad().defined()) grads.push_back(p.grad());
+    if (o_.all_reduce) o_.all_reduce(grads);
+    if (o_.clip > 0) {
+      double sq = 0.0;
+      for (const auto& g : grads) sq += g.pow(2).sum().item<double>();
+      const double norm = std::sqrt(sq);
+      if (norm > o_.clip)
+        for (auto& g : grads) g.mul_(o_.clip / (norm + 1e-12));
+    }
+    opt_.step(lr_at(step_), o_.weight_decay);
+    const double l = loss.item<double>();
+    running_ = running_n_ == 0 ? l : 0.98 * running_ + 0.02 * l;
+    ++running_n_;
+  }
+
+  // Validates; saves the model when it improved (or always, without keep_best), the state and the log.
+  void checkpoint(int epoch, std::int64_t in_epoch) {
+    last_val_ = validate(part_, m_, val_, o_.batch);
+    const double crit = last_val_ >= 0 ? last_val_ : running_;
+    const bool improved = best_ < 0 || crit < best_;
+    if (improved) best_ = crit;
+    if (improved || !o_.keep_best) {
+      m_.set_trained(part_, true);
+      info_["parts"][to_string(part_)] = {{"best_val_loss", best_}, {"val_loss", last_val_}, {"kept", o_.keep_best ? "best" : "last"},
+                                          {"epoch", epoch + 1}, {"step", step_},
+                                          {"parameters", m_.num_parameters(part_)}};
+      m_.set_training_info(info_.dump());
+      m_.save(o_.out);
+    }
+    SavedState now{true, false, in_epoch == per_epoch_ ? epoch + 1 : epoch, step_, best_};
+    save_state(o_.out, part_, opt_, now);
+    rows_.push_back({to_string(part_), epoch + 1, step_, lr_at(step_), running_, last_val_, best_, since(t0_)});
+    write_log(o_.out, rows_, rep_);
+    logger()->info("train: {} epoch {} step {}: train {:.4f}, val {:.4f}, best {:.4f}", to_string(part_), epoch + 1, step_, running_,
+                   last_val_, best_);
+  }
+
+  // Reports progress; a cancel saves the state and stops.
+  void report(int epoch, std::int64_t in_epoch) {
+    TrainProgress p;
+    p.part = part_;
+    p.epoch = epoch + 1;
+    p.epochs = epochs_;
+    p.step = step_;
+    p.steps = total_;
+    p.loss = running_;
+    p.val_loss = last_val_;
+    p.best_val_loss = best_;
+    p.elapsed_s = since(tp_);
+    p.eta_s = step_ > start_ ? p.elapsed_s / static_cast<double>(step_ - start_) * static_cast<double>(total_ - step_) : 0.0;
+    if (!o_.progress(p)) {
+      stop_ = true;
+      rep_.cancelled = true;
+      save_state(o_.out, part_, opt_, {true, false, in_epoch == per_epoch_ ? epoch + 1 : epoch, step_, best_});
+    }
+  }
+
+  // Continue with this part's best weights (the ones saved), not its last ones.
+  void restore_best() {
+    if (!fs::exists(fs::path(o_.out) / "config.json")) return;
+    Model best_model = Model::load(o_.out);
+    const auto best_params = best_model.parameters(part_);
+    at::NoGradGuard ng;
+    for (auto& [name, t] : m_.parameters(part_)) t.copy_(best_params.at(name));
+  }
+
+  const TrainOptions& o_;
+  Model& m_;
+  const ModelPart part_;
+  const SplitData& train_;
+  const SplitData& val_;
+  json& info_;
+  std::vector<LogRow>& rows_;
+  TrainReport& rep_;
+  const Clock::time_point t0_;
+  const Clock::time_point tp_ = Clock::now();
+  const int epochs_;
+  AdamW opt_;
+  const std::map<std::string, at::Tensor> params_ = m_.parameters(part_);
+  std::int64_t per_epoch_ = 0, total_ = 0, warmup_ = 0, stop_at_ = 0;
+  std::vector<std::int64_t> checkpoints_;  // steps (within an epoch) after which to validate
+  double best_ = -1.0, running_ = 0.0, last_val_ = -1.0;
+  std::int64_t step_ = 0, start_ = 0, running_n_ = 0;
+  bool stop_ = false;
+};
+
+// Records the final timings in the saved model (weights stay those of the best validation).
+void record_timings(const TrainOptions& o, json& info, const TrainReport& rep) {
+  if (!fs::exists(fs::path(o.out) / "config.json")) return;
+  Model saved = Model::load(o.out);
+  info["seconds"] = rep.seconds;
+  saved.set_training_info(info.dump());
+  saved.save(o.out);
+}
+
+}  // namespace
+
+TrainReport train(const TrainOptions& o) {
+  const auto t0 = Clock::now();
+  check_train_options(o);
   const ScopedNumThreads threads(o.threads);  // for this call only; 0 keeps the caller's setting
 
   Dataset train_ds(o.data, "train");
   Dataset val_ds(o.data, "val");
   if (train_ds.size() == 0) throw Error(fmt::format("train: dataset '{}' has no training samples", o.data));
-  const json manifest = json::parse(train_ds.manifest_json());
-  const std::string encoder = manifest.at("settings").at("encoder").at("name").get<std::string>();
-  const std::int64_t dim = manifest.at("settings").at("encoder").at("dim").get<std::int64_t>();
-
   const auto train_which = choose_samples(train_ds.size(), o.max_samples, o.seed);
   const bool existing = fs::exists(fs::path(o.out) / "config.json");
   if (o.resume && !fs::exists(fs::path(o.out) / "train_state"))
     throw Error(fmt::format("train: --resume, but '{}' holds no saved training state", o.out));
-  std::unique_ptr<Model> model;
-  if (existing) {
-    model = std::make_unique<Model>(Model::load(o.out));
-    if (model->encoder() != encoder || model->condition_dim() != dim)
-      throw ModelError(fmt::format("train: the model in '{}' reads '{}' conditions ({}), the dataset has '{}' ({})", o.out, model->encoder(),
-                                   model->condition_dim(), encoder, dim));
-  } else {
-    // Vocabulary from (up to 8000 of) the training graphs; ranges beyond it are clamped.
-    std::vector<Graph> graphs;
-    for (std::int64_t i : choose_samples(static_cast<std::int64_t>(train_which.size()), 8000, o.seed + 1))
-      graphs.push_back(train_ds.at(train_which[static_cast<std::size_t>(i)]).graph);
-    model = std::make_unique<Model>(Vocabulary::fit(graphs), o.config, encoder, dim, o.seed);
-  }
+  std::unique_ptr<Model> model = open_model(o, train_ds, train_which, existing);
   Model& m = *model;
   logger()->info("train: reading {} training and {} validation samples of '{}'", train_which.size(), val_ds.size(), o.data);
   SplitData train_data = prepare_split(train_ds, train_which, m);
@@ -252,147 +450,10 @@ TrainReport train(const TrainOptions& o) {
   if (!o.command.empty()) info["command"] = o.command;
   info["train_samples"] = train_data.samples.size();
   info["val_samples"] = val_data.samples.size();
-
-  for (ModelPart part : o.parts) {
-    const auto tp = Clock::now();
-    const int epochs = o.part_epochs.count(part) ? o.part_epochs.at(part) : o.epochs;
-    AdamW opt(m.parameters(part));
-    for (const std::string& n : opt.names) {
-      const bool cond = n.rfind("cond.", 0) == 0 || n.find(".cond.") != std::string::npos;
-      opt.scale.push_back(cond ? o.condition_lr_scale : 1.0);
-    }
-    SavedState st;
-    if (o.resume) st = load_state(o.out, part, opt);
-    TrainReport::Part pr;
-    pr.part = part;
-    pr.epochs = epochs;
-    pr.train_sequences = static_cast<std::int64_t>(train_data.samples.size());
-    pr.val_sequences = static_cast<std::int64_t>(val_data.samples.size());
-    pr.skipped = train_data.skipped;
-    if (st.done) {
-      logger()->info("train: {} already finished in the saved state", to_string(part));
-      pr.best_val_loss = st.best;
-      rep.parts.push_back(pr);
-      continue;
-    }
-    auto batches_of = [&](int epoch) {
-      return epoch_batches(part, train_data, o.batch,
-                           o.seed * 1000003ULL + static_cast<std::uint64_t>(epoch) * 7919ULL + static_cast<std::uint64_t>(part));
-    };
-    // Batches per epoch differ slightly with the shuffle (token budget): use the largest count
-    // bound, the first epoch's, and let shorter epochs end early.
-    const std::int64_t per_epoch = static_cast<std::int64_t>(batches_of(0).size());
-    const std::int64_t total = per_epoch * epochs;
-    const std::int64_t warmup = std::min<std::int64_t>(200, std::max<std::int64_t>(1, total / 20));
-    auto lr_at = [&](std::int64_t s) {
-      if (s < warmup) return o.lr * static_cast<double>(s + 1) / static_cast<double>(warmup);
-      const double x = static_cast<double>(s - warmup) / static_cast<double>(std::max<std::int64_t>(1, total - warmup));
-      return o.lr * (0.1 + 0.9 * 0.5 * (1.0 + std::cos(M_PI * std::min(1.0, x))));
-    };
-    std::vector<std::int64_t> checkpoints;  // steps (within an epoch) after which to validate
-    for (int k = 1; k <= o.validations_per_epoch; ++k) checkpoints.push_back(per_epoch * k / o.validations_per_epoch);
-    double best = st.best, running = 0.0, last_val = -1.0;
-    std::int64_t step = st.step, running_n = 0;
-    const std::int64_t start = step;
-    bool stop = false;
-    const std::int64_t stop_at = o.max_steps > 0 ? std::min(total, o.max_steps) : total;
-    const auto params = m.parameters(part);
-    for (int epoch = st.epoch; epoch < epochs && step < stop_at && !stop; ++epoch) {
-      const auto batches = batches_of(epoch);
-      const std::int64_t n_batches = std::min<std::int64_t>(per_epoch, static_cast<std::int64_t>(batches.size()));
-      for (std::int64_t k = step - static_cast<std::int64_t>(epoch) * per_epoch; k < per_epoch && step < stop_at && !stop; ++k) {
-        // (a shorter epoch counts its missing steps as done)
-        Batch b = k < n_batches ? make_batch(part, train_data, batches[static_cast<std::size_t>(k)], m.vocabulary(),
-                                             m.config().condition_dropout, o.seed + static_cast<std::uint64_t>(step) * 31ULL)
-                                : Batch{};
-        if (b.count > 0) {
-          for (const auto& [name, p] : params)
-            if (p.grad().defined()) p.mutable_grad().zero_();
-          at::Tensor loss = batch_loss(part, m, b);
-          loss.backward();
-          std::vector<at::Tensor> grads;
-          for (const auto& [name, p] : params)
-            if (p.grad().defined()) grads.push_back(p.grad());
-          if (o.all_reduce) o.all_reduce(grads);
-          if (o.clip > 0) {
-            double sq = 0.0;
-            for (const auto& g : grads) sq += g.pow(2).sum().item<double>();
-            const double norm = std::sqrt(sq);
-            if (norm > o.clip)
-              for (auto& g : grads) g.mul_(o.clip / (norm + 1e-12));
-          }
-          opt.step(lr_at(step), o.weight_decay);
-          const double l = loss.item<double>();
-          running = running_n == 0 ? l : 0.98 * running + 0.02 * l;
-          ++running_n;
-        }
-        ++step;
-        const std::int64_t in_epoch = step - static_cast<std::int64_t>(epoch) * per_epoch;
-        const bool check = step >= stop_at || std::find(checkpoints.begin(), checkpoints.end(), in_epoch) != checkpoints.end();
-        if (check) {
-          last_val = validate(part, m, val_data, o.batch);
-          const double crit = last_val >= 0 ? last_val : running;
-          const bool improved = best < 0 || crit < best;
-          if (improved) best = crit;
-          if (improved || !o.keep_best) {
-            m.set_trained(part, true);
-            info["parts"][to_string(part)] = {{"best_val_loss", best}, {"val_loss", last_val}, {"kept", o.keep_best ? "best" : "last"},
-                                              {"epoch", epoch + 1}, {"step", step},
-                                              {"parameters", m.num_parameters(part)}};
-            m.set_training_info(info.dump());
-            m.save(o.out);
-          }
-          SavedState now{true, false, in_epoch == per_epoch ? epoch + 1 : epoch, step, best};
-          save_state(o.out, part, opt, now);
-          rows.push_back({to_string(part), epoch + 1, step, lr_at(step), running, last_val, best, since(t0)});
-          write_log(o.out, rows, rep);
-          logger()->info("train: {} epoch {} step {}: train {:.4f}, val {:.4f}, best {:.4f}", to_string(part), epoch + 1, step, running,
-                         last_val, best);
-        }
-        if (o.progress) {
-          TrainProgress p;
-          p.part = part;
-          p.epoch = epoch + 1;
-          p.epochs = epochs;
-          p.step = step;
-          p.steps = total;
-          p.loss = running;
-          p.val_loss = last_val;
-          p.best_val_loss = best;
-          p.elapsed_s = since(tp);
-          p.eta_s = step > start ? p.elapsed_s / static_cast<double>(step - start) * static_cast<double>(total - step) : 0.0;
-          if (!o.progress(p)) {
-            stop = true;
-            rep.cancelled = true;
-            save_state(o.out, part, opt, {true, false, in_epoch == per_epoch ? epoch + 1 : epoch, step, best});
-          }
-        }
-      }
-    }
-    if (!stop) save_state(o.out, part, opt, {true, true, epochs, step, best});
-    pr.steps = step;
-    pr.best_val_loss = best;
-    pr.final_train_loss = running;
-    pr.seconds = since(tp);
-    info["parts"][to_string(part)]["seconds"] = pr.seconds;
-    rep.parts.push_back(pr);
-    // Continue with this part's best weights (the ones saved), not its last ones.
-    if (fs::exists(fs::path(o.out) / "config.json")) {
-      Model best_model = Model::load(o.out);
-      const auto best_params = best_model.parameters(part);
-      at::NoGradGuard ng;
-      for (auto& [name, t] : m.parameters(part)) t.copy_(best_params.at(name));
-    }
-    if (stop) break;
-  }
+  for (ModelPart part : o.parts)
+    if (!PartTrainer(o, m, part, train_data, val_data, info, rows, rep, t0).run()) break;
   rep.seconds = since(t0);
-  // Record the final timings in the saved model (weights stay those of the best validation).
-  if (fs::exists(fs::path(o.out) / "config.json")) {
-    Model saved = Model::load(o.out);
-    info["seconds"] = rep.seconds;
-    saved.set_training_info(info.dump());
-    saved.save(o.out);
-  }
+  record_timings(o, info, rep);
   return rep;
 }
 

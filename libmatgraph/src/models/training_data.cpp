@@ -7,8 +7,8 @@
 #include <map>
 #include <numeric>
 #include <random>
-#include <thread>
 
+#include "core/workers.hpp"
 #include "matgraph/sequence.hpp"
 
 namespace matgraph::models_detail {
@@ -87,19 +87,10 @@ void linearize_range(const Dataset& ds, const std::vector<std::int64_t>& which, 
 SplitData prepare_split(const Dataset& ds, const std::vector<std::int64_t>& which, const Model& model) {
   const std::size_t n = which.size(), parts = n > 64 ? 2 : 1;
   std::vector<Local> locals(parts);
-  std::vector<std::thread> threads;
-  std::vector<std::exception_ptr> errors(parts);
-  for (std::size_t k = 0; k < parts; ++k)
-    threads.emplace_back([&, k] {
-      try {
-        linearize_range(ds, which, n * k / parts, n * (k + 1) / parts, model, locals[k]);
-      } catch (...) {
-        errors[k] = std::current_exception();
-      }
-    });
-  for (auto& t : threads) t.join();
-  for (auto& e : errors)
-    if (e) std::rethrow_exception(e);
+  core_detail::for_each_parallel(parts, static_cast<int>(parts), [&](std::size_t k) {
+    linearize_range(ds, which, n * k / parts, n * (k + 1) / parts, model, locals[k]);
+    return true;
+  });
   SplitData out;
   std::map<std::vector<int>, int> index;
   for (Local& l : locals) {
@@ -130,6 +121,103 @@ std::int64_t sample_length(ModelPart part, const SplitData& data, std::int64_t i
   return static_cast<std::int64_t>(s.tok.size());
 }
 
+namespace {
+
+// Node part: types (a), depths (b) and positions (c); targets the next type and depth.
+void fill_nodes(Batch& b, const std::vector<const Structure*>& st, std::int64_t B) {
+  std::size_t T = 2;
+  for (const auto* s : st) T = std::max(T, s->nodes.types.size());
+  const auto TT = static_cast<std::int64_t>(T);
+  b.a = at::zeros({B, TT}, at::kLong);
+  b.b = at::zeros({B, TT}, at::kLong);
+  b.c = at::arange(TT, at::kLong).unsqueeze(0).expand({B, TT}).contiguous();
+  b.targets = at::full({B, TT - 1}, -100, at::kLong);
+  b.targets2 = at::full({B, TT - 1}, -100, at::kLong);
+  auto ta = b.a.accessor<std::int64_t, 2>(), da = b.b.accessor<std::int64_t, 2>();
+  auto t1 = b.targets.accessor<std::int64_t, 2>(), t2 = b.targets2.accessor<std::int64_t, 2>();
+  for (std::int64_t k = 0; k < B; ++k) {
+    const NodeSequence& n = st[static_cast<std::size_t>(k)]->nodes;
+    for (std::size_t t = 0; t < n.types.size(); ++t) {
+      ta[k][static_cast<std::int64_t>(t)] = n.types[t];
+      da[k][static_cast<std::int64_t>(t)] = n.depths[t];
+      if (t > 0) {
+        t1[k][static_cast<std::int64_t>(t) - 1] = n.types[t];
+        t2[k][static_cast<std::int64_t>(t) - 1] = n.depths[t];
+      }
+    }
+    b.count += static_cast<std::int64_t>(n.types.size()) - 1;
+  }
+}
+
+// Edge part: the slot list (a, b) and the pointer sequence (c); targets the next pointer.
+void fill_edges(Batch& b, const std::vector<const Structure*>& st, std::int64_t B) {
+  std::vector<std::vector<SlotEntry>> slots;
+  std::size_t T = 2;
+  for (const auto* s : st) {
+    slots.push_back(s->slots);
+    T = std::max(T, s->edges.size());
+  }
+  std::tie(b.a, b.b) = slot_tensors(slots);
+  const auto TT = static_cast<std::int64_t>(T);
+  b.c = at::zeros({B, TT}, at::kLong);
+  b.targets = at::full({B, TT - 1}, -100, at::kLong);
+  auto pa = b.c.accessor<std::int64_t, 2>();
+  auto t1 = b.targets.accessor<std::int64_t, 2>();
+  for (std::int64_t k = 0; k < B; ++k) {
+    const auto& e = st[static_cast<std::size_t>(k)]->edges;
+    for (std::size_t t = 0; t < e.size(); ++t) {
+      pa[k][static_cast<std::int64_t>(t)] = e[t];
+      if (t > 0) t1[k][static_cast<std::int64_t>(t) - 1] = e[t];
+    }
+    b.count += static_cast<std::int64_t>(e.size()) - 1;
+  }
+}
+
+// Parameter part: the graph (a, b, c) and per token its value, position, key, vector, array and
+// node (d); targets the value tokens.
+void fill_params(Batch& b, const std::vector<const Structure*>& st, std::int64_t B, const SplitData& data,
+                 const std::vector<std::int64_t>& idx, const Vocabulary& vocab) {
+  std::vector<const NodeSequence*> ns;
+  std::vector<const std::vector<SlotEntry>*> sl;
+  std::vector<const std::vector<int>*> es;
+  std::size_t T = 2;
+  for (std::size_t k = 0; k < st.size(); ++k) {
+    ns.push_back(&st[k]->nodes);
+    sl.push_back(&st[k]->slots);
+    es.push_back(&st[k]->edges);
+    T = std::max(T, data.samples[static_cast<std::size_t>(idx[k])].tok.size());
+  }
+  GraphTensors g = graph_tensors(ns, sl, es);
+  b.a = g.nodes;
+  b.b = g.node_mask;
+  b.c = g.adjacency;
+  const auto TT = static_cast<std::int64_t>(T);
+  b.d = at::zeros({B, TT, 6}, at::kLong);
+  b.targets = at::full({B, TT - 1}, -100, at::kLong);
+  auto pa = b.d.accessor<std::int64_t, 3>();
+  auto t1 = b.targets.accessor<std::int64_t, 2>();
+  const int bins = vocab.bins(), array_end = vocab.param_array_end();
+  for (std::int64_t k = 0; k < B; ++k) {
+    const SequenceSample& s = data.samples[static_cast<std::size_t>(idx[static_cast<std::size_t>(k)])];
+    for (std::size_t t = 0; t < s.tok.size(); ++t) {
+      const auto tt = static_cast<std::int64_t>(t);
+      pa[k][tt][0] = s.tok[t];
+      pa[k][tt][1] = tt;
+      pa[k][tt][2] = s.key[t];
+      pa[k][tt][3] = s.vec[t];
+      pa[k][tt][4] = s.arr[t];
+      pa[k][tt][5] = s.node[t];
+      // Separators and the stop token follow from the node types: nothing to predict there.
+      if (t > 0 && (s.tok[t] < bins || s.tok[t] == array_end)) {
+        t1[k][tt - 1] = s.tok[t];
+        ++b.count;
+      }
+    }
+  }
+}
+
+}  // namespace
+
 Batch make_batch(ModelPart part, const SplitData& data, const std::vector<std::int64_t>& idx, const Vocabulary& vocab,
                  double dropout, std::uint64_t seed) {
   const auto B = static_cast<std::int64_t>(idx.size());
@@ -149,89 +237,9 @@ Batch make_batch(ModelPart part, const SplitData& data, const std::vector<std::i
     auto u = b.use_null.accessor<bool, 1>();
     for (std::int64_t k = 0; k < B; ++k) u[k] = drop(rng);
   }
-  if (part == ModelPart::Nodes) {
-    std::size_t T = 2;
-    for (const auto* s : st) T = std::max(T, s->nodes.types.size());
-    const auto TT = static_cast<std::int64_t>(T);
-    b.a = at::zeros({B, TT}, at::kLong);
-    b.b = at::zeros({B, TT}, at::kLong);
-    b.c = at::arange(TT, at::kLong).unsqueeze(0).expand({B, TT}).contiguous();
-    b.targets = at::full({B, TT - 1}, -100, at::kLong);
-    b.targets2 = at::full({B, TT - 1}, -100, at::kLong);
-    auto ta = b.a.accessor<std::int64_t, 2>(), da = b.b.accessor<std::int64_t, 2>();
-    auto t1 = b.targets.accessor<std::int64_t, 2>(), t2 = b.targets2.accessor<std::int64_t, 2>();
-    for (std::int64_t k = 0; k < B; ++k) {
-      const NodeSequence& n = st[static_cast<std::size_t>(k)]->nodes;
-      for (std::size_t t = 0; t < n.types.size(); ++t) {
-        ta[k][static_cast<std::int64_t>(t)] = n.types[t];
-        da[k][static_cast<std::int64_t>(t)] = n.depths[t];
-        if (t > 0) {
-          t1[k][static_cast<std::int64_t>(t) - 1] = n.types[t];
-          t2[k][static_cast<std::int64_t>(t) - 1] = n.depths[t];
-        }
-      }
-      b.count += static_cast<std::int64_t>(n.types.size()) - 1;
-    }
-  } else if (part == ModelPart::Edges) {
-    std::vector<std::vector<SlotEntry>> slots;
-    std::size_t T = 2;
-    for (const auto* s : st) {
-      slots.push_back(s->slots);
-      T = std::max(T, s->edges.size());
-    }
-    std::tie(b.a, b.b) = slot_tensors(slots);
-    const auto TT = static_cast<std::int64_t>(T);
-    b.c = at::zeros({B, TT}, at::kLong);
-    b.targets = at::full({B, TT - 1}, -100, at::kLong);
-    auto pa = b.c.accessor<std::int64_t, 2>();
-    auto t1 = b.targets.accessor<std::int64_t, 2>();
-    for (std::int64_t k = 0; k < B; ++k) {
-      const auto& e = st[static_cast<std::size_t>(k)]->edges;
-      for (std::size_t t = 0; t < e.size(); ++t) {
-        pa[k][static_cast<std::int64_t>(t)] = e[t];
-        if (t > 0) t1[k][static_cast<std::int64_t>(t) - 1] = e[t];
-      }
-      b.count += static_cast<std::int64_t>(e.size()) - 1;
-    }
-  } else {
-    std::vector<const NodeSequence*> ns;
-    std::vector<const std::vector<SlotEntry>*> sl;
-    std::vector<const std::vector<int>*> es;
-    std::size_t T = 2;
-    for (std::size_t k = 0; k < st.size(); ++k) {
-      ns.push_back(&st[k]->nodes);
-      sl.push_back(&st[k]->slots);
-      es.push_back(&st[k]->edges);
-      T = std::max(T, data.samples[static_cast<std::size_t>(idx[k])].tok.size());
-    }
-    GraphTensors g = graph_tensors(ns, sl, es);
-    b.a = g.nodes;
-    b.b = g.node_mask;
-    b.c = g.adjacency;
-    const auto TT = static_cast<std::int64_t>(T);
-    b.d = at::zeros({B, TT, 6}, at::kLong);
-    b.targets = at::full({B, TT - 1}, -100, at::kLong);
-    auto pa = b.d.accessor<std::int64_t, 3>();
-    auto t1 = b.targets.accessor<std::int64_t, 2>();
-    const int bins = vocab.bins(), array_end = vocab.param_array_end();
-    for (std::int64_t k = 0; k < B; ++k) {
-      const SequenceSample& s = data.samples[static_cast<std::size_t>(idx[static_cast<std::size_t>(k)])];
-      for (std::size_t t = 0; t < s.tok.size(); ++t) {
-        const auto tt = static_cast<std::int64_t>(t);
-        pa[k][tt][0] = s.tok[t];
-        pa[k][tt][1] = tt;
-        pa[k][tt][2] = s.key[t];
-        pa[k][tt][3] = s.vec[t];
-        pa[k][tt][4] = s.arr[t];
-        pa[k][tt][5] = s.node[t];
-        // Separators and the stop token follow from the node types: nothing to predict there.
-        if (t > 0 && (s.tok[t] < bins || s.tok[t] == array_end)) {
-          t1[k][tt - 1] = s.tok[t];
-          ++b.count;
-        }
-      }
-    }
-  }
+  if (part == ModelPart::Nodes) fill_nodes(b, st, B);
+  else if (part == ModelPart::Edges) fill_edges(b, st, B);
+  else fill_params(b, st, B, data, idx, vocab);
   return b;
 }
 

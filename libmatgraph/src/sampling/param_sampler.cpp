@@ -188,6 +188,39 @@ void advance(Cursor& c, const Vocabulary& v, int token) {
   }
 }
 
+// The next parameter token of a draft: the prefix's, else the layout's forced token, else one
+// sampled from `logits` among the allowed values; appends it and advances the cursor (a draft
+// without a valid token fails).
+void choose_param(Draft& d, Cursor& cur, const Next& next, const at::Tensor& logits, const Vocabulary& v, const SampleOptions& o) {
+  const std::size_t pos = d.param_tokens.size() - 1;
+  int tok = next.forced;
+  const bool use_prefix = d.prefix && d.removed == 0 && pos < d.prefix->params.size() && !d.prefix->edges.empty() &&
+                          d.prefix->edges.back() == 1;
+  if (use_prefix) {
+    const int want = d.prefix->params[pos];
+    const bool ok = tok >= 0 ? want == tok : (want >= 0 && want < v.param_vocab() && next.allowed[static_cast<std::size_t>(want)]);
+    if (!ok) {
+      d.fail(fmt::format("parameter prefix position {}: token {} breaks the layout of the graph", pos + 1, want));
+      cur.done = true;
+      return;
+    }
+    tok = want;
+  } else if (tok < 0) {
+    tok = nucleus(logits.data_ptr<float>(), next.allowed, o.top_p, o.temperature, d.rng);
+  }
+  if (tok < 0) {
+    d.fail(fmt::format("parameter {}: no valid value", pos + 1));
+    cur.done = true;
+    return;
+  }
+  d.param_tokens.push_back(tok);
+  if (tok == v.param_stop()) {
+    cur.done = true;
+    return;
+  }
+  advance(cur, v, tok);
+}
+
 }  // namespace
 
 void sample_params(const Model& m, const at::Tensor& cond, Batch& b, const SampleOptions& o) {
@@ -239,37 +272,8 @@ void sample_params(const Model& m, const at::Tensor& cond, Batch& b, const Sampl
     if (!any) break;
     // (forced tokens still go through the network: they fill the key/value cache)
     at::Tensor logits = guided(m.step_params(st, in), guide ? m.step_params(su, in) : at::Tensor(), w);
-    for (std::size_t k = 0; k < b.size(); ++k) {
-      if (cur[k].done) continue;
-      Draft& d = *b[k];
-      const std::size_t pos = d.param_tokens.size() - 1;
-      int tok = next[k].forced;
-      const bool use_prefix = d.prefix && d.removed == 0 && pos < d.prefix->params.size() && !d.prefix->edges.empty() &&
-                              d.prefix->edges.back() == 1;
-      if (use_prefix) {
-        const int want = d.prefix->params[pos];
-        const bool ok = tok >= 0 ? want == tok : (want >= 0 && want < v.param_vocab() && next[k].allowed[static_cast<std::size_t>(want)]);
-        if (!ok) {
-          d.fail(fmt::format("parameter prefix position {}: token {} breaks the layout of the graph", pos + 1, want));
-          cur[k].done = true;
-          continue;
-        }
-        tok = want;
-      } else if (tok < 0) {
-        tok = nucleus(logits[static_cast<std::int64_t>(k)].data_ptr<float>(), next[k].allowed, o.top_p, o.temperature, d.rng);
-      }
-      if (tok < 0) {
-        d.fail(fmt::format("parameter {}: no valid value", pos + 1));
-        cur[k].done = true;
-        continue;
-      }
-      d.param_tokens.push_back(tok);
-      if (tok == v.param_stop()) {
-        cur[k].done = true;
-        continue;
-      }
-      advance(cur[k], v, tok);
-    }
+    for (std::size_t k = 0; k < b.size(); ++k)
+      if (!cur[k].done) choose_param(*b[k], cur[k], next[k], logits[static_cast<std::int64_t>(k)], v, o);
   }
   for (std::size_t k = 0; k < b.size(); ++k) {
     Draft& d = *b[k];
