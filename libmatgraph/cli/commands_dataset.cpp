@@ -167,6 +167,94 @@ std::vector<std::pair<std::string, double>> histogram(const std::vector<std::pai
   return out;
 }
 
+// The files `dataset stats` writes, in the order it lists them.
+struct StatsFiles {
+  fs::path out;
+  std::vector<std::string> written;
+  void save(const std::string& name, const at::Tensor& img) {
+    const std::string p = (out / name).string();
+    write_image(p, img);
+    written.push_back(p);
+  }
+};
+
+// Bar charts of node types, categories and sequence lengths, per graph weighted by the samples
+// each split graph kept; prints the categories.
+void write_figures(const json& m, StatsFiles& files) {
+  std::map<std::string, double> types, categories;
+  std::vector<std::pair<std::int64_t, std::int64_t>> nodes, node_seq, edge_seq, param_seq;
+  for (const auto& u : m["units"]) {
+    categories[u.value("category", "other")] += u["samples"].get<double>();
+    for (const auto& g : u["graphs"]) {
+      const std::int64_t n = g["samples"].get<std::int64_t>();
+      if (n == 0) continue;
+      for (const auto& [t, c] : g["types"].items()) types[t] += c.get<double>() * static_cast<double>(n);
+      nodes.emplace_back(g["nodes"].get<std::int64_t>(), n);
+      node_seq.emplace_back(g["nodes"].get<std::int64_t>() + 2, n);
+      edge_seq.emplace_back(2 * g["edges"].get<std::int64_t>() + 2, n);
+      param_seq.emplace_back(g["param_scalars"].get<std::int64_t>() + 2, n);
+    }
+  }
+  std::vector<std::pair<std::string, double>> tv(types.begin(), types.end());
+  std::sort(tv.begin(), tv.end(), [](auto& a, auto& b) { return a.second > b.second || (a.second == b.second && a.first < b.first); });
+  if (tv.size() > 60) tv.resize(60);
+  std::vector<std::pair<std::string, double>> cv(categories.begin(), categories.end());
+  std::sort(cv.begin(), cv.end(), [](auto& a, auto& b) { return a.second > b.second; });
+  std::cout << "  categories (samples):";
+  for (const auto& [c, n] : cv) std::cout << fmt::format(" {} {:.0f},", c, n);
+  std::cout << "\n";
+  if (!tv.empty()) files.save("node_types.png", bar_chart(tv, "node types: occurrences over all samples (top 60)"));
+  if (!cv.empty()) files.save("categories.png", bar_chart(cv, "samples per category"));
+  if (!nodes.empty()) {
+    files.save("nodes_per_graph.png", bar_chart(histogram(nodes, 5), "nodes per graph (samples)"));
+    files.save("sequence_nodes.png", bar_chart(histogram(node_seq, 5), "node sequence length, tokens (samples)"));
+    files.save("sequence_edges.png", bar_chart(histogram(edge_seq, 10), "edge sequence length, tokens (samples)"));
+    files.save("sequence_params.png", bar_chart(histogram(param_seq, 50), "parameter sequence length, tokens (samples)"));
+  }
+}
+
+// A contact sheet of `count` random samples (in dataset order).
+void write_contact_sheet(const Dataset& all, int count, std::mt19937_64& rng, StatsFiles& files) {
+  const std::int64_t n = all.size();
+  std::vector<std::int64_t> idx(static_cast<std::size_t>(n));
+  std::iota(idx.begin(), idx.end(), 0);
+  std::shuffle(idx.begin(), idx.end(), rng);
+  idx.resize(static_cast<std::size_t>(std::min<std::int64_t>(n, count)));
+  std::sort(idx.begin(), idx.end());
+  std::vector<at::Tensor> imgs;
+  std::vector<std::string> labels;
+  for (std::int64_t i : idx) {
+    DatasetSample s = all.at(i);
+    imgs.push_back(resize_image(s.image, 128));
+    labels.push_back(s.base_id.substr(0, 20));
+  }
+  files.save("contact_sheet.png", contact_sheet(imgs, 8, 4, labels));
+}
+
+// The encoder's leave-one-out retrieval recall over (at most `max` random) samples, labelled by
+// base graph; printed and added to the report.
+void report_retrieval(const Dataset& all, const json& m, std::int64_t max, std::mt19937_64& rng, json& report) {
+  const std::int64_t n = all.size();
+  at::Tensor cond = all.conditions();
+  std::vector<std::string> ids = all.base_ids();
+  std::vector<std::int64_t> pick(static_cast<std::size_t>(n));
+  std::iota(pick.begin(), pick.end(), 0);
+  if (n > max) {
+    std::shuffle(pick.begin(), pick.end(), rng);
+    pick.resize(static_cast<std::size_t>(max));
+    std::sort(pick.begin(), pick.end());
+  }
+  std::map<std::string, std::int64_t> label_of;
+  std::vector<std::int64_t> labels;
+  for (std::int64_t i : pick) labels.push_back(label_of.emplace(ids[static_cast<std::size_t>(i)], label_of.size()).first->second);
+  at::Tensor sel = cond.index_select(0, at::tensor(pick, at::kLong));
+  auto r = retrieval_recall(sel, labels, {1, 5});
+  std::cout << fmt::format("  encoder '{}' retrieval over {} samples ({} base graphs): recall@1 {:.3f}, recall@5 {:.3f}\n",
+                           m["settings"]["encoder"]["name"].get<std::string>(), pick.size(), label_of.size(), r[0], r[1]);
+  report["retrieval"] = {{"encoder", m["settings"]["encoder"]}, {"samples", pick.size()}, {"base_graphs", label_of.size()},
+                         {"recall_at_1", r[0]}, {"recall_at_5", r[1]}};
+}
+
 void add_stats(CLI::App& parent) {
   struct Opts {
     std::string dir, out;
@@ -184,100 +272,27 @@ void add_stats(CLI::App& parent) {
   cmd->callback([o] {
     Dataset all(o->dir, "all");
     const json m = json::parse(all.manifest_json());
-    const fs::path out = o->out.empty() ? fs::path(o->dir) / "stats" : fs::path(o->out);
+    StatsFiles files{o->out.empty() ? fs::path(o->dir) / "stats" : fs::path(o->out), {}};
     std::error_code ec;
-    fs::create_directories(out, ec);
-    if (ec) throw IoError(fmt::format("cannot create '{}': {}", out.string(), ec.message()));
+    fs::create_directories(files.out, ec);
+    if (ec) throw IoError(fmt::format("cannot create '{}': {}", files.out.string(), ec.message()));
     json report;
     std::cout << fmt::format("dataset {}: {} samples ({} train, {} val), {} units, format version {}\n", o->dir,
                              m["samples"].get<std::int64_t>(), m["train"].get<std::int64_t>(), m["val"].get<std::int64_t>(),
                              m["units"].size(), m["version"].get<int>());
     for (const auto& [k, v] : m["counts"].items()) std::cout << fmt::format("  {:<30} {:>9}\n", k, v.get<std::int64_t>());
     report["counts"] = m["counts"];
-
-    // Per-graph figures, weighted by the samples each split graph kept.
-    std::map<std::string, double> types, categories;
-    std::vector<std::pair<std::int64_t, std::int64_t>> nodes, node_seq, edge_seq, param_seq;
-    for (const auto& u : m["units"]) {
-      categories[u.value("category", "other")] += u["samples"].get<double>();
-      for (const auto& g : u["graphs"]) {
-        const std::int64_t n = g["samples"].get<std::int64_t>();
-        if (n == 0) continue;
-        for (const auto& [t, c] : g["types"].items()) types[t] += c.get<double>() * static_cast<double>(n);
-        nodes.emplace_back(g["nodes"].get<std::int64_t>(), n);
-        node_seq.emplace_back(g["nodes"].get<std::int64_t>() + 2, n);
-        edge_seq.emplace_back(2 * g["edges"].get<std::int64_t>() + 2, n);
-        param_seq.emplace_back(g["param_scalars"].get<std::int64_t>() + 2, n);
-      }
-    }
-    std::vector<std::pair<std::string, double>> tv(types.begin(), types.end());
-    std::sort(tv.begin(), tv.end(), [](auto& a, auto& b) { return a.second > b.second || (a.second == b.second && a.first < b.first); });
-    if (tv.size() > 60) tv.resize(60);
-    std::vector<std::pair<std::string, double>> cv(categories.begin(), categories.end());
-    std::sort(cv.begin(), cv.end(), [](auto& a, auto& b) { return a.second > b.second; });
-    std::cout << "  categories (samples):";
-    for (const auto& [c, n] : cv) std::cout << fmt::format(" {} {:.0f},", c, n);
-    std::cout << "\n";
-    std::vector<std::string> written;
-    auto save = [&](const std::string& name, const at::Tensor& img) {
-      const std::string p = (out / name).string();
-      write_image(p, img);
-      written.push_back(p);
-    };
-    if (!tv.empty()) save("node_types.png", bar_chart(tv, "node types: occurrences over all samples (top 60)"));
-    if (!cv.empty()) save("categories.png", bar_chart(cv, "samples per category"));
-    if (!nodes.empty()) {
-      save("nodes_per_graph.png", bar_chart(histogram(nodes, 5), "nodes per graph (samples)"));
-      save("sequence_nodes.png", bar_chart(histogram(node_seq, 5), "node sequence length, tokens (samples)"));
-      save("sequence_edges.png", bar_chart(histogram(edge_seq, 10), "edge sequence length, tokens (samples)"));
-      save("sequence_params.png", bar_chart(histogram(param_seq, 50), "parameter sequence length, tokens (samples)"));
-    }
-
+    write_figures(m, files);
     std::mt19937_64 rng(o->seed);
-    const std::int64_t n = all.size();
-    if (o->sheet > 0 && n > 0) {
-      std::vector<std::int64_t> idx(static_cast<std::size_t>(n));
-      std::iota(idx.begin(), idx.end(), 0);
-      std::shuffle(idx.begin(), idx.end(), rng);
-      idx.resize(static_cast<std::size_t>(std::min<std::int64_t>(n, o->sheet)));
-      std::sort(idx.begin(), idx.end());
-      std::vector<at::Tensor> imgs;
-      std::vector<std::string> labels;
-      for (std::int64_t i : idx) {
-        DatasetSample s = all.at(i);
-        imgs.push_back(resize_image(s.image, 128));
-        labels.push_back(s.base_id.substr(0, 20));
-      }
-      save("contact_sheet.png", contact_sheet(imgs, 8, 4, labels));
-    }
-
-    if (o->recall_max > 1 && n > 1) {
-      at::Tensor cond = all.conditions();
-      std::vector<std::string> ids = all.base_ids();
-      std::vector<std::int64_t> pick(static_cast<std::size_t>(n));
-      std::iota(pick.begin(), pick.end(), 0);
-      if (n > o->recall_max) {
-        std::shuffle(pick.begin(), pick.end(), rng);
-        pick.resize(static_cast<std::size_t>(o->recall_max));
-        std::sort(pick.begin(), pick.end());
-      }
-      std::map<std::string, std::int64_t> label_of;
-      std::vector<std::int64_t> labels;
-      for (std::int64_t i : pick) labels.push_back(label_of.emplace(ids[static_cast<std::size_t>(i)], label_of.size()).first->second);
-      at::Tensor sel = cond.index_select(0, at::tensor(pick, at::kLong));
-      auto r = retrieval_recall(sel, labels, {1, 5});
-      std::cout << fmt::format("  encoder '{}' retrieval over {} samples ({} base graphs): recall@1 {:.3f}, recall@5 {:.3f}\n",
-                               m["settings"]["encoder"]["name"].get<std::string>(), pick.size(), label_of.size(), r[0], r[1]);
-      report["retrieval"] = {{"encoder", m["settings"]["encoder"]}, {"samples", pick.size()}, {"base_graphs", label_of.size()},
-                             {"recall_at_1", r[0]}, {"recall_at_5", r[1]}};
-    }
+    if (o->sheet > 0 && all.size() > 0) write_contact_sheet(all, o->sheet, rng, files);
+    if (o->recall_max > 1 && all.size() > 1) report_retrieval(all, m, o->recall_max, rng, report);
     report["samples"] = m["samples"];
     report["train"] = m["train"];
     report["val"] = m["val"];
-    const std::string rp = (out / "stats.json").string();
+    const std::string rp = (files.out / "stats.json").string();
     std::ofstream(rp) << report.dump(2) << "\n";
-    written.push_back(rp);
-    for (const auto& w : written) std::cout << "  " << w << "\n";
+    files.written.push_back(rp);
+    for (const auto& w : files.written) std::cout << "  " << w << "\n";
   });
 }
 

@@ -1,6 +1,7 @@
 // The core utilities every area shares: hashes and mixers (whose values datasets, seeds and the
 // default model depend on), the Adam update, the scoped thread setting and the worker pool.
 #include <ATen/ATen.h>
+#include <ATen/Parallel.h>
 #include <catch2/catch.hpp>
 
 #include <atomic>

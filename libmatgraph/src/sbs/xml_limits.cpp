@@ -13,6 +13,24 @@ namespace matgraph::sbs {
 
 namespace {
 
+// The offset of the '>' that ends a tag whose text starts at `from`, skipping quoted attribute
+// values (and, with `subset`, a DOCTYPE's bracketed internal subset); s.size() when there is none.
+std::size_t tag_end(std::string_view s, std::size_t from, bool subset) {
+  int brackets = 0;
+  char quote = 0;
+  std::size_t e = from;
+  for (; e < s.size(); ++e) {
+    const char d = s[e];
+    if (quote) {
+      if (d == quote) quote = 0;
+    } else if (d == '"' || d == '\'') quote = d;
+    else if (subset && d == '[') ++brackets;
+    else if (subset && d == ']') --brackets;
+    else if (d == '>' && brackets <= 0) break;
+  }
+  return e;
+}
+
 // The element nesting depth of raw XML text, without building anything. Comments, CDATA,
 // processing instructions and the DOCTYPE are skipped; quotes inside tags are respected. Stops at
 // the first element deeper than max_depth and returns its offset; text that is not well formed is
@@ -40,17 +58,7 @@ std::size_t scan_depth(std::string_view s, int max_depth) {
       if (e == npos) return npos;
       i = e + 2;
     } else if (c == '!') {  // DOCTYPE, possibly with an internal subset in brackets
-      int brackets = 0;
-      char quote = 0;
-      for (e = lt + 2; e < n; ++e) {
-        char d = s[e];
-        if (quote) {
-          if (d == quote) quote = 0;
-        } else if (d == '"' || d == '\'') quote = d;
-        else if (d == '[') ++brackets;
-        else if (d == ']') --brackets;
-        else if (d == '>' && brackets <= 0) break;
-      }
+      e = tag_end(s, lt + 2, true);
       if (e >= n) return npos;
       i = e + 1;
     } else if (c == '/') {
@@ -59,14 +67,7 @@ std::size_t scan_depth(std::string_view s, int max_depth) {
       if (e == npos) return npos;
       i = e + 1;
     } else {
-      char quote = 0;
-      for (e = lt + 1; e < n; ++e) {
-        char d = s[e];
-        if (quote) {
-          if (d == quote) quote = 0;
-        } else if (d == '"' || d == '\'') quote = d;
-        else if (d == '>') break;
-      }
+      e = tag_end(s, lt + 1, false);
       if (e >= n) return npos;
       if (s[e - 1] != '/' && ++depth > max_depth) return lt;
       i = e + 1;

@@ -9,12 +9,13 @@
 
 namespace matgraph {
 
-Graph delinearize(const NodeSequence& nodes, const std::vector<int>& edges, const ParamSequence& params,
-                  const Vocabulary& vocab, const Registry& reg) {
+namespace {
+
+// The graph's nodes from the node sequence (ids n<i>_<type>); returns their types.
+std::vector<const NodeType*> add_nodes(Graph& g, const NodeSequence& nodes, const Vocabulary& vocab, const Registry& reg) {
   const auto& nt = nodes.types;
   if (nt.size() < 2 || nt.front() != vocab.node_start() || nt.back() != vocab.node_stop())
     throw ValidationError("node sequence: must start with the start token and end with the stop token");
-  Graph g;
   std::vector<const NodeType*> types;
   for (std::size_t p = 1; p + 1 < nt.size(); ++p) {
     if (nt[p] < 0 || nt[p] >= vocab.num_types())
@@ -23,9 +24,12 @@ Graph delinearize(const NodeSequence& nodes, const std::vector<int>& edges, cons
     types.push_back(&t);
     g.add_node(fmt::format("n{}_{}", p - 1, t.name), t.name);
   }
-  auto id = [&g](int node) { return g.nodes()[static_cast<std::size_t>(node)].id; };
+  return types;
+}
 
-  const std::vector<SlotEntry> slots = slot_list(nodes, vocab, reg);
+// The edges from the pointer pairs into the slot list.
+void add_edges(Graph& g, const std::vector<const NodeType*>& types, const std::vector<SlotEntry>& slots, const std::vector<int>& edges) {
+  auto id = [&g](int node) { return g.nodes()[static_cast<std::size_t>(node)].id; };
   if (edges.size() < 2 || edges.front() != 0 || edges.back() != 1 || edges.size() % 2 != 0)
     throw ValidationError("edge sequence: must be start (0), pointer pairs, stop (1)");
   std::set<int> used_inputs;
@@ -42,7 +46,10 @@ Graph delinearize(const NodeSequence& nodes, const std::vector<int>& edges, cons
     g.connect(id(b.node), types[static_cast<std::size_t>(b.node)]->outputs[static_cast<std::size_t>(b.slot)].name, id(a.node),
               types[static_cast<std::size_t>(a.node)]->inputs[static_cast<std::size_t>(a.slot)].name);
   }
+}
 
+// Every node's parameters from the parameter sequence.
+void read_params(Graph& g, const std::vector<const NodeType*>& types, const ParamSequence& params, const Vocabulary& vocab) {
   const auto& tok = params.tokens;
   std::size_t p = 0, at = 0;  // at: the position of the token read last (what an error names)
   auto fail = [&](const std::string& what) { throw ValidationError(fmt::format("parameter sequence position {}: {}", at, what)); };
@@ -92,6 +99,16 @@ Graph delinearize(const NodeSequence& nodes, const std::vector<int>& edges, cons
     at = p;
     fail("tokens after the stop token");
   }
+}
+
+}  // namespace
+
+Graph delinearize(const NodeSequence& nodes, const std::vector<int>& edges, const ParamSequence& params,
+                  const Vocabulary& vocab, const Registry& reg) {
+  Graph g;
+  const std::vector<const NodeType*> types = add_nodes(g, nodes, vocab, reg);
+  add_edges(g, types, slot_list(nodes, vocab, reg), edges);
+  read_params(g, types, params, vocab);
   return g;
 }
 

@@ -37,17 +37,14 @@ std::vector<SlotEntry> slot_list(const NodeSequence& nodes, const Vocabulary& vo
   return out;
 }
 
-GraphSequences linearize(const Graph& g, const Vocabulary& vocab, const SequenceOptions& opts, const Registry& reg) {
-  const std::size_t n = g.nodes().size();
-  std::vector<const NodeType*> types(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Node& node = g.nodes()[i];
-    types[i] = &reg.at(node.type);
-    if (vocab.type_id(node.type) < 0)
-      throw ValidationError(fmt::format("node '{}': type '{}' is not in the vocabulary", node.id, node.type));
-  }
-  // Each node's sources, by input slot.
-  std::vector<std::vector<std::pair<int, int>>> src(n);  // (node index, output slot index) per input, -1 if none
+namespace {
+
+using Sources = std::vector<std::vector<std::pair<int, int>>>;  // per node and input: (node, output slot), -1 if none
+
+// Each node's sources, by input slot.
+Sources sources_of(const Graph& g, const std::vector<const NodeType*>& types) {
+  const std::size_t n = types.size();
+  Sources src(n);
   for (std::size_t i = 0; i < n; ++i) src[i].assign(types[i]->inputs.size(), {-1, -1});
   for (const Edge& e : g.edges()) {
     const int to = g.index_of(e.to_node), from = g.index_of(e.from_node);
@@ -57,7 +54,13 @@ GraphSequences linearize(const Graph& g, const Vocabulary& vocab, const Sequence
     if (in < 0 || out < 0) throw ValidationError(fmt::format("edge {}:{} -> {}:{}: no such slot", e.from_node, e.from_slot, e.to_node, e.to_slot));
     src[static_cast<std::size_t>(to)][static_cast<std::size_t>(in)] = {from, out};
   }
-  // Breadth-first search back from the outputs in the fixed usage order.
+  return src;
+}
+
+// Breadth-first search back from the outputs in the fixed usage order: the visit order, and each
+// node's depth (its distance from the outputs).
+std::vector<int> bfs_order(const Graph& g, const std::vector<const NodeType*>& types, const Sources& src, std::vector<int>& depth) {
+  const std::size_t n = types.size();
   std::vector<int> outputs;
   for (std::size_t i = 0; i < n; ++i)
     if (!types[i]->output_usage.empty()) outputs.push_back(static_cast<int>(i));
@@ -66,7 +69,8 @@ GraphSequences linearize(const Graph& g, const Vocabulary& vocab, const Sequence
     const auto& ub = types[static_cast<std::size_t>(b)]->output_usage;
     return usage_rank(ua) != usage_rank(ub) ? usage_rank(ua) < usage_rank(ub) : ua < ub;
   });
-  std::vector<int> depth(n, -1), bfs;
+  depth.assign(n, -1);
+  std::vector<int> bfs;
   std::deque<int> queue;
   for (int o : outputs) {
     depth[static_cast<std::size_t>(o)] = 0;
@@ -86,25 +90,12 @@ GraphSequences linearize(const Graph& g, const Vocabulary& vocab, const Sequence
   }
   for (std::size_t i = 0; i < n; ++i)
     if (depth[i] < 0) throw ValidationError(fmt::format("node '{}' does not reach an output (clean the graph first)", g.nodes()[i].id));
+  return bfs;
+}
 
-  GraphSequences s;
-  s.order = bfs;
-  if (opts.flipped) std::reverse(s.order.begin(), s.order.end());
-  std::vector<int> pos_of(n);
-  for (std::size_t k = 0; k < s.order.size(); ++k) pos_of[static_cast<std::size_t>(s.order[k])] = static_cast<int>(k);
-
-  s.nodes.types.push_back(vocab.node_start());
-  s.nodes.depths.push_back(0);
-  for (int i : s.order) {
-    s.nodes.types.push_back(vocab.type_id(types[static_cast<std::size_t>(i)]->name));
-    s.nodes.depths.push_back(depth[static_cast<std::size_t>(i)]);
-  }
-  s.nodes.types.push_back(vocab.node_stop());
-  s.nodes.depths.push_back(0);
-  for (std::size_t p = 0; p < s.nodes.types.size(); ++p) s.nodes.positions.push_back(static_cast<int>(p));
-
-  // Slots and edges: every connected input, in slot-list order, points at its source's output slot.
-  s.slots = slot_list(s.nodes, vocab, reg);
+// Slots and edges: every connected input, in slot-list order, points at its source's output slot.
+void add_edges(GraphSequences& s, const std::vector<const NodeType*>& types, const Sources& src) {
+  const std::size_t n = types.size();
   std::vector<int> first_slot(n, 0);  // index of the node's first slot entry
   {
     int at = 2;
@@ -125,7 +116,10 @@ GraphSequences linearize(const Graph& g, const Vocabulary& vocab, const Sequence
   }
   s.edges.push_back(1);
 
-  // Parameters: per node a separator, then its parameters sorted by name, one token per element.
+}
+
+// Parameters: per node a separator, then its parameters sorted by name, one token per element.
+void add_params(GraphSequences& s, const Graph& g, const std::vector<const NodeType*>& types, const Vocabulary& vocab) {
   ParamSequence& p = s.params;
   auto push = [&p](int tok, int id, int vec, int arr, int node) {
     p.tokens.push_back(tok);
@@ -160,6 +154,38 @@ GraphSequences linearize(const Graph& g, const Vocabulary& vocab, const Sequence
     }
   }
   push(vocab.param_stop(), -1, 0, 0, -1);
+}
+
+}  // namespace
+
+GraphSequences linearize(const Graph& g, const Vocabulary& vocab, const SequenceOptions& opts, const Registry& reg) {
+  const std::size_t n = g.nodes().size();
+  std::vector<const NodeType*> types(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Node& node = g.nodes()[i];
+    types[i] = &reg.at(node.type);
+    if (vocab.type_id(node.type) < 0)
+      throw ValidationError(fmt::format("node '{}': type '{}' is not in the vocabulary", node.id, node.type));
+  }
+  const Sources src = sources_of(g, types);
+  std::vector<int> depth;
+  const std::vector<int> bfs = bfs_order(g, types, src, depth);
+
+  GraphSequences s;
+  s.order = bfs;
+  if (opts.flipped) std::reverse(s.order.begin(), s.order.end());
+  s.nodes.types.push_back(vocab.node_start());
+  s.nodes.depths.push_back(0);
+  for (int i : s.order) {
+    s.nodes.types.push_back(vocab.type_id(types[static_cast<std::size_t>(i)]->name));
+    s.nodes.depths.push_back(depth[static_cast<std::size_t>(i)]);
+  }
+  s.nodes.types.push_back(vocab.node_stop());
+  s.nodes.depths.push_back(0);
+  for (std::size_t p = 0; p < s.nodes.types.size(); ++p) s.nodes.positions.push_back(static_cast<int>(p));
+  s.slots = slot_list(s.nodes, vocab, reg);
+  add_edges(s, types, src);
+  add_params(s, g, types, vocab);
   return s;
 }
 
