@@ -131,128 +131,169 @@ class Evaluator {
 
   // The value of node i from the already computed entries of its inputs.
   Value compute(int i, const std::vector<Entry>& memo) {
-    const PNode& n = nodes_[i];
+    const PNode& n = nodes_[static_cast<std::size_t>(i)];
     const std::string& f = n.function;
-    auto input = [&](const char* id) -> const Value& {
-      for (std::size_t k = 0; k < n.conns.size(); ++k) {
-        if (n.conns[k].first != id) continue;
-        int s = n.srcs[k];
-        if (s < 0) throw Fail{fmt::format("input '{}' refers to missing paramNode {}", id, n.conns[k].second)};
-        const Entry& e = memo[s];
-        if (!e.ok) throw Fail{e.error, true};
-        return e.v;
-      }
-      throw Fail{fmt::format("input '{}' is not connected", id)};
-    };
-    auto has_input = [&](const char* id) {
-      return std::any_of(n.conns.begin(), n.conns.end(), [&](const auto& c) { return c.first == id; });
-    };
-    int w;
-    if ((w = suffix_width(f, "const_float")) > 0) return constant(n, ValueKind::Float, w);
-    if ((w = suffix_width(f, "const_int")) > 0) return constant(n, ValueKind::Int, w);
-    if (f == "const_bool") return constant(n, ValueKind::Bool, 1);
-    if (f == "const_string") return constant(n, ValueKind::String, 0);
-    if ((w = suffix_width(f, "get_float")) > 0) return get(n, ValueKind::Float, w);
-    if ((w = suffix_width(f, "get_integer")) > 0) return get(n, ValueKind::Int, w);
-    if (f == "get_bool") return get(n, ValueKind::Bool, 1);
-    if (f == "get_string") return get(n, ValueKind::String, 0);
-
-    auto bin = [&](auto op) { return componentwise(input("a"), input("b"), op, f); };
-    if (f == "add") return bin([](double a, double b, bool) { return a + b; });
-    if (f == "sub") return bin([](double a, double b, bool) { return a - b; });
-    if (f == "mul") return bin([](double a, double b, bool) { return a * b; });
-    if (f == "div")
-      return bin([](double a, double b, bool ints) {
-        if (b == 0.0) throw Fail{"division by zero"};
-        return ints ? std::trunc(a / b) : a / b;
-      });
-    if (f == "mod")
-      return bin([](double a, double b, bool) {
-        if (b == 0.0) throw Fail{"modulo by zero"};
-        return a - b * std::floor(a / b);
-      });
-    if (f == "max") return bin([](double a, double b, bool) { return std::max(a, b); });
-    if (f == "min") return bin([](double a, double b, bool) { return std::min(a, b); });
-    if (f == "pow") return bin([](double a, double b, bool) { return std::pow(a, b); });
-    if (f == "abs") return unary(input("a"), [](double x) { return std::fabs(x); }, f, true);
-    if (f == "neg") return unary(input("a"), [](double x) { return -x; }, f, true);
-    if (f == "floor") return unary(input("a"), [](double x) { return std::floor(x); }, f, false);
-    if (f == "ceil") return unary(input("a"), [](double x) { return std::ceil(x); }, f, false);
-    if (f == "sqrt") return unary(input("a"), [](double x) { return std::sqrt(x); }, f, false);
-    if (f == "cos") return unary(input("a"), [](double x) { return std::cos(x); }, f, false);
-    if (f == "sin") return unary(input("a"), [](double x) { return std::sin(x); }, f, false);
-    if (f == "tan") return unary(input("a"), [](double x) { return std::tan(x); }, f, false);
-    if (f == "exp") return unary(input("a"), [](double x) { return std::exp(x); }, f, false);
-    if (f == "log") return unary(input("a"), [](double x) { return std::log(x); }, f, false);
-    if (f == "lerp") {
-      const Value &a = input("a"), &b = input("b"), &x = input("x");
-      Value d = componentwise(b, a, [](double p, double q, bool) { return p - q; }, f);
-      Value s = componentwise(d, x, [](double p, double q, bool) { return p * q; }, f);
-      Value r = componentwise(a, s, [](double p, double q, bool) { return p + q; }, f);
-      r.kind = ValueKind::Float;
-      return r;
-    }
-    if (f == "eq") return compare(input("a"), input("b"), [](double a, double b) { return a == b; }, f);
-    if (f == "noteq") return Value::boolean(!compare(input("a"), input("b"), [](double a, double b) { return a == b; }, f).v[0]);
-    if (f == "gt") return compare(input("a"), input("b"), [](double a, double b) { return a > b; }, f);
-    if (f == "gteq") return compare(input("a"), input("b"), [](double a, double b) { return a >= b; }, f);
-    if (f == "lt") return compare(input("a"), input("b"), [](double a, double b) { return a < b; }, f);
-    if (f == "lteq") return compare(input("a"), input("b"), [](double a, double b) { return a <= b; }, f);
-    if (f == "and") return Value::boolean(truthy(input("a"), f) && truthy(input("b"), f));
-    if (f == "or") return Value::boolean(truthy(input("a"), f) || truthy(input("b"), f));
-    if (f == "not") return Value::boolean(!truthy(input("a"), f));
-    if (f == "ifelse") return truthy(input("condition"), f) ? input("ifpath") : input("elsepath");
-    if (f == "tofloat") return fit(input("value"), ValueKind::Float, 1, f);
-    if ((w = suffix_width(f, "tofloat")) > 0) return fit(input("value"), ValueKind::Float, w, f);
-    if ((w = suffix_width(f, "toint")) > 0) return fit(input("value"), ValueKind::Int, w, f);
-    if ((w = suffix_width(f, "vector")) > 1) {
-      const Value &a = input("componentsin"), &b = input("componentslast");
-      if (!numeric(a) || !numeric(b)) throw Fail{fmt::format("'{}' needs numbers", f)};
-      Value out;
-      out.kind = (a.kind == ValueKind::Float || b.kind == ValueKind::Float) ? ValueKind::Float : ValueKind::Int;
-      out.v = a.v;
-      out.v.insert(out.v.end(), b.v.begin(), b.v.end());
-      if (out.width() < w) throw Fail{fmt::format("'{}' of {} and {} gives {} components", f, describe(a), describe(b), out.width())};
-      out.v.resize(w);
-      return out;
-    }
-    if ((w = suffix_width(f, "swizzle")) > 0) {
-      const Value& v = input("vector");
-      if (!numeric(v)) throw Fail{"'swizzle' needs numbers"};
-      std::vector<double> idx = {0, 1, 2, 3};
-      Value c;
-      if (func_constant(n, c) && numeric(c)) idx = c.v;
-      Value out;
-      out.kind = v.kind;
-      for (int k = 0; k < w; ++k) {
-        double ix = k < static_cast<int>(idx.size()) ? idx[k] : k;
-        if (ix < 0 || ix >= v.width() || ix != std::floor(ix))
-          throw Fail{fmt::format("swizzle index {:g} is outside {}", ix, describe(v))};
-        out.v.push_back(v.v[static_cast<int>(ix)]);
-      }
-      return out;
-    }
-    if (f == "cartesian") {
-      const Value &rho = input("rho"), &theta = input("theta");
-      if (!numeric(rho) || !numeric(theta)) throw Fail{"'cartesian' needs numbers"};
-      return Value::floats({rho.v[0] * std::cos(theta.v[0]), rho.v[0] * std::sin(theta.v[0])});
-    }
-    if (f == "rand") {
-      double scale = 1.0;
-      if (has_input("a")) {
-        const Value& a = input("a");
-        if (!numeric(a)) throw Fail{"'rand' needs a number"};
-        scale = a.v[0];
-      }
-      use_.rand = true;
-      std::uint64_t h = core_detail::splitmix64(static_cast<std::uint64_t>(ctx_.seed) ^ core_detail::splitmix64(ctx_.salt ^ core_detail::fnv1a(n.uid)));
-      double u = static_cast<double>(h >> 11) * (1.0 / 9007199254740992.0);  // [0, 1)
-      return Value::floats({u * scale});
-    }
+    Value out;
+    if (leaf(n, out) || arithmetic(n, memo, out) || logic(n, memo, out) || vectors(n, memo, out)) return out;
+    if (f == "rand") return random(n, memo);
     throw Fail{fmt::format("unknown function '{}'", f.size() > 40 ? f.substr(0, 40) + "..." : f)};
   }
 
  private:
+  // The value feeding input `id` of n.
+  const Value& input(const PNode& n, const std::vector<Entry>& memo, const char* id) const {
+    for (std::size_t k = 0; k < n.conns.size(); ++k) {
+      if (n.conns[k].first != id) continue;
+      int s = n.srcs[k];
+      if (s < 0) throw Fail{fmt::format("input '{}' refers to missing paramNode {}", id, n.conns[k].second)};
+      const Entry& e = memo[s];
+      if (!e.ok) throw Fail{e.error, true};
+      return e.v;
+    }
+    throw Fail{fmt::format("input '{}' is not connected", id)};
+  }
+
+  // Constants and parameter reads; false for other functions.
+  bool leaf(const PNode& n, Value& out) {
+    const std::string& f = n.function;
+    int w;
+    if ((w = suffix_width(f, "const_float")) > 0) out = constant(n, ValueKind::Float, w);
+    else if ((w = suffix_width(f, "const_int")) > 0) out = constant(n, ValueKind::Int, w);
+    else if (f == "const_bool") out = constant(n, ValueKind::Bool, 1);
+    else if (f == "const_string") out = constant(n, ValueKind::String, 0);
+    else if ((w = suffix_width(f, "get_float")) > 0) out = get(n, ValueKind::Float, w);
+    else if ((w = suffix_width(f, "get_integer")) > 0) out = get(n, ValueKind::Int, w);
+    else if (f == "get_bool") out = get(n, ValueKind::Bool, 1);
+    else if (f == "get_string") out = get(n, ValueKind::String, 0);
+    else return false;
+    return true;
+  }
+
+  // Component-wise arithmetic and the unary math functions; false for other functions.
+  bool arithmetic(const PNode& n, const std::vector<Entry>& memo, Value& out) const {
+    const std::string& f = n.function;
+    auto in = [&](const char* id) -> const Value& { return input(n, memo, id); };
+    auto bin = [&](auto op) { return componentwise(in("a"), in("b"), op, f); };
+    if (f == "add") out = bin([](double a, double b, bool) { return a + b; });
+    else if (f == "sub") out = bin([](double a, double b, bool) { return a - b; });
+    else if (f == "mul") out = bin([](double a, double b, bool) { return a * b; });
+    else if (f == "div")
+      out = bin([](double a, double b, bool ints) {
+        if (b == 0.0) throw Fail{"division by zero"};
+        return ints ? std::trunc(a / b) : a / b;
+      });
+    else if (f == "mod")
+      out = bin([](double a, double b, bool) {
+        if (b == 0.0) throw Fail{"modulo by zero"};
+        return a - b * std::floor(a / b);
+      });
+    else if (f == "max") out = bin([](double a, double b, bool) { return std::max(a, b); });
+    else if (f == "min") out = bin([](double a, double b, bool) { return std::min(a, b); });
+    else if (f == "pow") out = bin([](double a, double b, bool) { return std::pow(a, b); });
+    else if (f == "abs") out = unary(in("a"), [](double x) { return std::fabs(x); }, f, true);
+    else if (f == "neg") out = unary(in("a"), [](double x) { return -x; }, f, true);
+    else if (f == "floor") out = unary(in("a"), [](double x) { return std::floor(x); }, f, false);
+    else if (f == "ceil") out = unary(in("a"), [](double x) { return std::ceil(x); }, f, false);
+    else if (f == "sqrt") out = unary(in("a"), [](double x) { return std::sqrt(x); }, f, false);
+    else if (f == "cos") out = unary(in("a"), [](double x) { return std::cos(x); }, f, false);
+    else if (f == "sin") out = unary(in("a"), [](double x) { return std::sin(x); }, f, false);
+    else if (f == "tan") out = unary(in("a"), [](double x) { return std::tan(x); }, f, false);
+    else if (f == "exp") out = unary(in("a"), [](double x) { return std::exp(x); }, f, false);
+    else if (f == "log") out = unary(in("a"), [](double x) { return std::log(x); }, f, false);
+    else if (f == "lerp") {
+      const Value &a = in("a"), &b = in("b"), &x = in("x");
+      Value d = componentwise(b, a, [](double p, double q, bool) { return p - q; }, f);
+      Value s = componentwise(d, x, [](double p, double q, bool) { return p * q; }, f);
+      out = componentwise(a, s, [](double p, double q, bool) { return p + q; }, f);
+      out.kind = ValueKind::Float;
+    } else {
+      return false;
+    }
+    return true;
+  }
+
+  // Comparisons, boolean logic and ifelse; false for other functions.
+  bool logic(const PNode& n, const std::vector<Entry>& memo, Value& out) const {
+    const std::string& f = n.function;
+    auto in = [&](const char* id) -> const Value& { return input(n, memo, id); };
+    if (f == "eq") out = compare(in("a"), in("b"), [](double a, double b) { return a == b; }, f);
+    else if (f == "noteq") out = Value::boolean(!compare(in("a"), in("b"), [](double a, double b) { return a == b; }, f).v[0]);
+    else if (f == "gt") out = compare(in("a"), in("b"), [](double a, double b) { return a > b; }, f);
+    else if (f == "gteq") out = compare(in("a"), in("b"), [](double a, double b) { return a >= b; }, f);
+    else if (f == "lt") out = compare(in("a"), in("b"), [](double a, double b) { return a < b; }, f);
+    else if (f == "lteq") out = compare(in("a"), in("b"), [](double a, double b) { return a <= b; }, f);
+    else if (f == "and") out = Value::boolean(truthy(in("a"), f) && truthy(in("b"), f));
+    else if (f == "or") out = Value::boolean(truthy(in("a"), f) || truthy(in("b"), f));
+    else if (f == "not") out = Value::boolean(!truthy(in("a"), f));
+    else if (f == "ifelse") out = truthy(in("condition"), f) ? in("ifpath") : in("elsepath");
+    else return false;
+    return true;
+  }
+
+  // Conversions, vector construction, swizzles and polar to cartesian; false for other functions.
+  bool vectors(const PNode& n, const std::vector<Entry>& memo, Value& out) const {
+    const std::string& f = n.function;
+    auto in = [&](const char* id) -> const Value& { return input(n, memo, id); };
+    int w;
+    if (f == "tofloat") out = fit(in("value"), ValueKind::Float, 1, f);
+    else if ((w = suffix_width(f, "tofloat")) > 0) out = fit(in("value"), ValueKind::Float, w, f);
+    else if ((w = suffix_width(f, "toint")) > 0) out = fit(in("value"), ValueKind::Int, w, f);
+    else if ((w = suffix_width(f, "vector")) > 1) {
+      const Value& a = in("componentsin");  // (first: its error is the one reported)
+      out = vector_of(a, in("componentslast"), w, f);
+    }
+    else if ((w = suffix_width(f, "swizzle")) > 0) out = swizzle(n, in("vector"), w);
+    else if (f == "cartesian") {
+      const Value &rho = in("rho"), &theta = in("theta");
+      if (!numeric(rho) || !numeric(theta)) throw Fail{"'cartesian' needs numbers"};
+      out = Value::floats({rho.v[0] * std::cos(theta.v[0]), rho.v[0] * std::sin(theta.v[0])});
+    } else {
+      return false;
+    }
+    return true;
+  }
+
+  static Value vector_of(const Value& a, const Value& b, int w, const std::string& f) {
+    if (!numeric(a) || !numeric(b)) throw Fail{fmt::format("'{}' needs numbers", f)};
+    Value out;
+    out.kind = (a.kind == ValueKind::Float || b.kind == ValueKind::Float) ? ValueKind::Float : ValueKind::Int;
+    out.v = a.v;
+    out.v.insert(out.v.end(), b.v.begin(), b.v.end());
+    if (out.width() < w) throw Fail{fmt::format("'{}' of {} and {} gives {} components", f, describe(a), describe(b), out.width())};
+    out.v.resize(w);
+    return out;
+  }
+
+  static Value swizzle(const PNode& n, const Value& v, int w) {
+    if (!numeric(v)) throw Fail{"'swizzle' needs numbers"};
+    std::vector<double> idx = {0, 1, 2, 3};
+    Value c;
+    if (func_constant(n, c) && numeric(c)) idx = c.v;
+    Value out;
+    out.kind = v.kind;
+    for (int k = 0; k < w; ++k) {
+      double ix = k < static_cast<int>(idx.size()) ? idx[k] : k;
+      if (ix < 0 || ix >= v.width() || ix != std::floor(ix))
+        throw Fail{fmt::format("swizzle index {:g} is outside {}", ix, describe(v))};
+      out.v.push_back(v.v[static_cast<int>(ix)]);
+    }
+    return out;
+  }
+
+  // A number in [0, scale) from the graph seed, the parameter's salt and the node's uid.
+  Value random(const PNode& n, const std::vector<Entry>& memo) {
+    double scale = 1.0;
+    if (std::any_of(n.conns.begin(), n.conns.end(), [&](const auto& c) { return c.first == "a"; })) {
+      const Value& a = input(n, memo, "a");
+      if (!numeric(a)) throw Fail{"'rand' needs a number"};
+      scale = a.v[0];
+    }
+    use_.rand = true;
+    std::uint64_t h = core_detail::splitmix64(static_cast<std::uint64_t>(ctx_.seed) ^ core_detail::splitmix64(ctx_.salt ^ core_detail::fnv1a(n.uid)));
+    double u = static_cast<double>(h >> 11) * (1.0 / 9007199254740992.0);  // [0, 1)
+    return Value::floats({u * scale});
+  }
+
   Value constant(const PNode& n, ValueKind kind, int width) {
     Value c;
     if (!func_constant(n, c)) {  // Substance leaves default (zero) constants out
@@ -299,19 +340,14 @@ const std::set<std::string>& supported_functions() {
   return s;
 }
 
-FunctionResult evaluate_function(const pugi::xml_node& dv, const FunctionContext& ctx, FunctionUse& use) {
-  FunctionResult res;
-  std::string root = child_v(dv, "rootnode");
-  if (root.empty()) {
-    res.error = "the function graph has no <rootnode>";
-    return res;
-  }
-  std::vector<PNode> nodes;
-  std::map<std::string, int> index;
+namespace {
+
+// The paramNodes of a function graph with their inputs resolved (uid -> index in `index`);
+// an error message when the graph is malformed.
+std::string parse_nodes(const pugi::xml_node& dv, std::vector<PNode>& nodes, std::map<std::string, int>& index) {
   for (pugi::xml_node p = dv.child("paramNodes").child("paramNode"); p; p = p.next_sibling("paramNode")) {
     if (static_cast<int>(nodes.size()) >= kMaxFunctionNodes) {
-      res.error = fmt::format("the function graph has more than {} nodes", kMaxFunctionNodes);
-      return res;
+      return fmt::format("the function graph has more than {} nodes", kMaxFunctionNodes);
     }
     PNode n;
     n.uid = child_v(p, "uid");
@@ -322,8 +358,7 @@ FunctionResult evaluate_function(const pugi::xml_node& dv, const FunctionContext
       n.conns.emplace_back(child_v(c, "identifier"), child_v(c, "connRef"));
     }
     if (n.uid.empty() || !index.emplace(n.uid, static_cast<int>(nodes.size())).second) {
-      res.error = n.uid.empty() ? "a paramNode has no uid" : fmt::format("paramNode uid {} appears twice", n.uid);
-      return res;
+      return n.uid.empty() ? "a paramNode has no uid" : fmt::format("paramNode uid {} appears twice", n.uid);
     }
     nodes.push_back(std::move(n));
   }
@@ -332,6 +367,22 @@ FunctionResult evaluate_function(const pugi::xml_node& dv, const FunctionContext
       auto it = index.find(c.second);
       n.srcs.push_back(it == index.end() ? -1 : it->second);
     }
+  return {};
+}
+
+}  // namespace
+
+FunctionResult evaluate_function(const pugi::xml_node& dv, const FunctionContext& ctx, FunctionUse& use) {
+  FunctionResult res;
+  std::string root = child_v(dv, "rootnode");
+  if (root.empty()) {
+    res.error = "the function graph has no <rootnode>";
+    return res;
+  }
+  std::vector<PNode> nodes;
+  std::map<std::string, int> index;
+  res.error = parse_nodes(dv, nodes, index);
+  if (!res.error.empty()) return res;
   auto r = index.find(root);
   if (r == index.end()) {
     res.error = fmt::format("the root paramNode {} does not exist", root.size() > 20 ? root.substr(0, 20) : root);

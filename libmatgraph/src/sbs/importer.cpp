@@ -240,9 +240,16 @@ class Builder {
 
   void mapped_node(int i, const NodeType& t) {
     const SbsNode& n = g_.nodes[i];
-    const std::string label = n.label();
     int id = add("n" + n.uid, t.name, &t, n.pos);
+    map_params(n, id, t);
+    map_outputs(i, id, t);
+    map_inputs(n, id, t);
+    resolve_kinds(id);
+  }
 
+  // The node's parameters and parameter arrays (dynamic values evaluated), as the matgraph type's.
+  void map_params(const SbsNode& n, int id, const NodeType& t) {
+    const std::string label = n.label();
     for (const SbsParam& p : n.params) {
       const ParamDef* def = t.find_param_or_alias(p.name);
       if (!def) {
@@ -283,6 +290,11 @@ class Builder {
     if (n.has_params_graph)
       notes_.push_back(fmt::format("{}: its parameter graph (paramsGraphs, FX-Map script) is not imported", label));
 
+  }
+
+  void map_outputs(int i, int id, const NodeType& t) {
+    const SbsNode& n = g_.nodes[i];
+    const std::string label = n.label();
     // Outputs: one output is that output; several map by the library output's identifier.
     for (std::size_t k = 0; k < n.outputs.size(); ++k) {
       int slot = 0;
@@ -301,6 +313,10 @@ class Builder {
       src_[i][k] = {id, slot};
     }
 
+  }
+
+  void map_inputs(const SbsNode& n, int id, const NodeType& t) {
+    const std::string label = n.label();
     // Inputs by identifier.
     std::set<std::string> fed;
     for (const auto& c : n.inputs) {
@@ -330,7 +346,6 @@ class Builder {
       notes_.push_back(fmt::format("{}: input '{}' is not connected in the file; fed {}, as Substance reads an empty input",
                                    label, s.name, color ? "transparent black" : "black"));
     }
-    resolve_kinds(id);
   }
 
   void apply(OutNode& o, const NodeType& t, const ParamDef& def, const Conversion& c, const std::string& label,

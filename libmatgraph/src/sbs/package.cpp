@@ -129,14 +129,10 @@ std::pair<std::string, std::string> parse_path(const std::string& path, const st
   return {rest, dep};
 }
 
-SbsNode read_node(const pugi::xml_node& cn, int ordinal, const SbsPackage& pkg, std::vector<std::string>& notes) {
-  SbsNode n;
-  pugi::xml_node uid = cn.child("uid");
-  if (!uid || !uid.attribute("v"))
-    throw FormatError(fmt::format("compNode #{} has no <uid>", ordinal + 1));
-  n.uid = parse_uid(uid.attribute("v").as_string(), fmt::format("compNode #{}", ordinal + 1));
-  std::string where = fmt::format("node {}", n.uid);
-
+// The node's implementation element (compFilter, compInstance, an output or input bridge):
+// sets its kind and type.
+pugi::xml_node read_implementation(const pugi::xml_node& cn, const SbsPackage& pkg, const std::string& where, SbsNode& n,
+                                   std::vector<std::string>& notes) {
   pugi::xml_node impl = cn.child("compImplementation");
   if (!impl) throw FormatError(fmt::format("{}: no <compImplementation>", where));
   pugi::xml_node body;
@@ -173,15 +169,11 @@ SbsNode read_node(const pugi::xml_node& cn, int ordinal, const SbsPackage& pkg, 
                                   "compOutputBridge or compInputBridge)",
                                   where, clip(body.name())));
   }
-  where = n.label();
-  n.pos = read_pos(cn, where);
+  return body;
+}
 
-  if (n.kind == SbsNodeKind::Filter || n.kind == SbsNodeKind::Instance) {
-    n.params = read_params(body.child("parameters"), where, notes);
-    n.arrays = read_arrays(body.child("paramsArrays"), where);
-    n.has_params_graph = static_cast<bool>(body.child("paramsGraphs"));
-  }
-
+// The node's outputs, with the identifiers its output bridgings give them.
+void read_node_outputs(const pugi::xml_node& cn, const pugi::xml_node& body, const std::string& where, SbsNode& n) {
   std::map<std::string, std::string> bridging;
   for (pugi::xml_node b = body.child("outputBridgings").child("outputBridging"); b; b = b.next_sibling("outputBridging")) {
     std::string u = parse_uid(child_v(b, "uid"), where + " <outputBridging>");
@@ -201,6 +193,10 @@ SbsNode read_node(const pugi::xml_node& cn, int ordinal, const SbsPackage& pkg, 
       if (prev.uid == out.uid) throw FormatError(fmt::format("{}: output uid {} appears twice", where, out.uid));
     n.outputs.push_back(std::move(out));
   }
+}
+
+// The node's input connections (resolved later, once every node is read).
+void read_connections(const pugi::xml_node& cn, const std::string& where, SbsNode& n) {
   std::set<std::string> slots;
   for (pugi::xml_node c = cn.child("connections").child("connection"); c; c = c.next_sibling("connection")) {
     if (n.inputs.size() >= 256) throw FormatError(fmt::format("{}: more than 256 connections", where));
@@ -214,6 +210,24 @@ SbsNode read_node(const pugi::xml_node& cn, int ordinal, const SbsPackage& pkg, 
     if (!slots.insert(sc.slot).second) throw FormatError(fmt::format("{}: input '{}' is connected twice", where, sc.slot));
     n.inputs.push_back(std::move(sc));
   }
+}
+
+SbsNode read_node(const pugi::xml_node& cn, int ordinal, const SbsPackage& pkg, std::vector<std::string>& notes) {
+  SbsNode n;
+  pugi::xml_node uid = cn.child("uid");
+  if (!uid || !uid.attribute("v"))
+    throw FormatError(fmt::format("compNode #{} has no <uid>", ordinal + 1));
+  n.uid = parse_uid(uid.attribute("v").as_string(), fmt::format("compNode #{}", ordinal + 1));
+  const pugi::xml_node body = read_implementation(cn, pkg, fmt::format("node {}", n.uid), n, notes);
+  const std::string where = n.label();
+  n.pos = read_pos(cn, where);
+  if (n.kind == SbsNodeKind::Filter || n.kind == SbsNodeKind::Instance) {
+    n.params = read_params(body.child("parameters"), where, notes);
+    n.arrays = read_arrays(body.child("paramsArrays"), where);
+    n.has_params_graph = static_cast<bool>(body.child("paramsGraphs"));
+  }
+  read_node_outputs(cn, body, where, n);
+  read_connections(cn, where, n);
   return n;
 }
 
@@ -268,11 +282,10 @@ pugi::xml_node select_graph(const SbsPackage& pkg, const std::string& name) {
   throw FormatError(fmt::format("no graph with outputs (the package has {})", fmt::join(names, ", ")));
 }
 
-SbsGraph read_graph(const pugi::xml_node& gx, const SbsPackage& pkg) {
-  SbsGraph g;
-  g.identifier = graph_id(gx);
-  if (g.identifier.empty()) g.identifier = "graph";
+namespace {
 
+// The output size and random seed among the graph's base parameters.
+void read_base_parameters(const pugi::xml_node& gx, SbsGraph& g) {
   for (pugi::xml_node p = gx.child("baseParameters").child("parameter"); p; p = p.next_sibling("parameter")) {
     SbsParam sp = read_param(p, "graph base parameters");
     check_outputsize(sp, "graph base parameters");
@@ -287,14 +300,19 @@ SbsGraph read_graph(const pugi::xml_node& gx, const SbsPackage& pkg) {
       g.randomseed = static_cast<std::int64_t>(sp.constant.v[0]);
     }
   }
+}
 
+// The graph's input parameters with their defaults.
+void read_inputs(const pugi::xml_node& gx, SbsGraph& g) {
   for (pugi::xml_node p = gx.child("paraminputs").child("paraminput"); p; p = p.next_sibling("paraminput")) {
     std::string id = child_v(p, "identifier");
     if (id.empty()) continue;
     Value v;
     if (parse_constant_child(p.child("defaultValue"), fmt::format("graph input '{}' default", clip(id)), v)) g.inputs[id] = v;
   }
+}
 
+void read_outputs(const pugi::xml_node& gx, SbsGraph& g) {
   for (pugi::xml_node o = gx.child("graphOutputs").child("graphoutput"); o; o = o.next_sibling("graphoutput")) {
     SbsGraphOutput go;
     go.identifier = child_v(o, "identifier");
@@ -307,7 +325,9 @@ SbsGraph read_graph(const pugi::xml_node& gx, const SbsPackage& pkg) {
       throw FormatError(fmt::format("graph output uid {} appears twice", go.uid));
     g.outputs.push_back(std::move(go));
   }
+}
 
+void read_nodes(const pugi::xml_node& gx, const SbsPackage& pkg, SbsGraph& g) {
   int ordinal = 0, connections = 0;
   for (pugi::xml_node cn = gx.child("compNodes").child("compNode"); cn; cn = cn.next_sibling("compNode"), ++ordinal) {
     if (ordinal >= kMaxNodes) throw FormatError(fmt::format("graph '{}' has more than {} nodes", clip(g.identifier), kMaxNodes));
@@ -320,9 +340,11 @@ SbsGraph read_graph(const pugi::xml_node& gx, const SbsPackage& pkg) {
     g.nodes.push_back(std::move(n));
   }
   if (g.nodes.empty()) throw FormatError(fmt::format("graph '{}' has no nodes", clip(g.identifier)));
+}
 
-  // Connections name a node and one of its outputs (output uids are unique per node only: nodes
-  // copied in Substance keep their output uids).
+// Connections name a node and one of its outputs (output uids are unique per node only: nodes
+// copied in Substance keep their output uids).
+void resolve_connections(SbsGraph& g) {
   for (auto& n : g.nodes) {
     for (auto& c : n.inputs) {
       std::string cw = fmt::format("{} input '{}'", n.label(), c.slot);
@@ -343,8 +365,11 @@ SbsGraph read_graph(const pugi::xml_node& gx, const SbsPackage& pkg) {
     if (n.kind == SbsNodeKind::OutputBridge && !g.output_index.count(n.graph_output))
       throw FormatError(fmt::format("{}: feeds graph output {}, which <graphOutputs> does not declare", n.label(), n.graph_output));
   }
+}
 
-  // Kahn's algorithm, lowest index first: the order follows the file where it can.
+// The evaluation order by Kahn's algorithm, lowest index first: the order follows the file where
+// it can. A cycle is an error naming nodes on it.
+void order_nodes(SbsGraph& g) {
   const int count = static_cast<int>(g.nodes.size());
   std::vector<int> indeg(count, 0);
   std::vector<std::vector<int>> succ(count);
@@ -386,6 +411,20 @@ SbsGraph read_graph(const pugi::xml_node& gx, const SbsPackage& pkg) {
       if (left[i]) cyc.push_back(g.nodes[i].uid);
     throw FormatError(fmt::format("the graph has a cycle through nodes {}", fmt::join(cyc, ", ")));
   }
+}
+
+}  // namespace
+
+SbsGraph read_graph(const pugi::xml_node& gx, const SbsPackage& pkg) {
+  SbsGraph g;
+  g.identifier = graph_id(gx);
+  if (g.identifier.empty()) g.identifier = "graph";
+  read_base_parameters(gx, g);
+  read_inputs(gx, g);
+  read_outputs(gx, g);
+  read_nodes(gx, pkg, g);
+  resolve_connections(g);
+  order_nodes(g);
   return g;
 }
 
