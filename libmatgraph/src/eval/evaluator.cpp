@@ -176,61 +176,71 @@ static void call_kernel(const PlannedNode& pn, NodeContext& ctx) {
   }
 }
 
+using DiscreteValues = std::vector<std::pair<std::string, at::Tensor>>;  // (name, B x n) per discrete parameter
+
+// Checks a kernel's outputs (count, shape) and brings them to the batch size and precision.
+static void check_outputs(const PlannedNode& pn, NodeContext& c) {
+  const std::size_t expected = pn.type->output_usage.empty() ? pn.type->outputs.size() : 1;
+  if (c.outputs.size() != expected)
+    throw EvalError(fmt::format("node '{}' ({}): kernel produced {} outputs, expected {}", c.node_id, pn.type->name,
+                                c.outputs.size(), expected));
+  for (std::size_t s = 0; s < c.outputs.size(); ++s) {
+    at::Tensor& o = c.outputs[s];
+    if (!o.defined() || o.dim() != 4 || o.size(2) != c.res || o.size(3) != c.res)
+      throw EvalError(fmt::format("node '{}' ({}): output {} has shape [{}], expected [{}, C, {}, {}]", c.node_id,
+                                  pn.type->name, s, o.defined() ? fmt::format("{}", fmt::join(o.sizes(), ", ")) : "undefined",
+                                  c.batch, c.res, c.res));
+    if (o.size(0) == 1 && c.batch > 1) o = o.expand({c.batch, o.size(1), o.size(2), o.size(3)});
+    if (o.scalar_type() != c.dtype) o = o.to(c.dtype);
+  }
+}
+
+// The discrete values of batch row `row`, as the kernel reads them.
+static void set_discrete(const DiscreteValues& discrete, NodeContext& c, std::int64_t row) {
+  for (const auto& [name, v] : discrete) {  // every element (int vectors have several)
+    std::vector<double>& d = c.discrete[name];
+    d.resize(static_cast<std::size_t>(v.size(1)));
+    for (std::int64_t k = 0; k < v.size(1); ++k) d[k] = static_cast<double>(v[row][k].item<std::int64_t>());
+  }
+}
+
+// The batch rows grouped by their discrete values; one empty group when they are all equal.
+static std::vector<std::vector<std::int64_t>> discrete_groups(const DiscreteValues& discrete, std::int64_t B) {
+  std::vector<std::vector<std::int64_t>> groups;
+  if (discrete.empty() || B == 1) {
+    groups.push_back({});
+    return groups;
+  }
+  std::map<std::vector<std::int64_t>, std::size_t> seen;
+  for (std::int64_t b = 0; b < B; ++b) {
+    std::vector<std::int64_t> keyv;
+    for (const auto& [name, v] : discrete)
+      for (std::int64_t k = 0; k < v.size(1); ++k) keyv.push_back(v[b][k].item<std::int64_t>());
+    auto [it, fresh] = seen.emplace(keyv, groups.size());
+    if (fresh) groups.emplace_back();
+    groups[it->second].push_back(b);
+  }
+  if (groups.size() == 1) groups[0].clear();
+  return groups;
+}
+
 // Runs one node. Kernels see discrete parameters as plain numbers, so where they differ across the
 // batch the batch is split into groups of equal discrete values, each run separately, and the
 // results put back in batch order (index_select keeps autograd intact).
 void Evaluator::Impl::run_node(const PlannedNode& pn, NodeContext& ctx,
                                const std::map<std::string, at::Tensor>& params) const {
   const std::int64_t B = ctx.batch;
-  std::vector<std::pair<std::string, at::Tensor>> discrete;
+  DiscreteValues discrete;
   for (const auto& [def, unused] : pn.params) {
     const at::Tensor& v = params.at(def->name);
     if (def->continuous()) ctx.continuous[def->name] = v;
     else discrete.emplace_back(def->name, v.contiguous());
   }
-  auto check_outputs = [&](NodeContext& c) {
-    const std::size_t expected = pn.type->output_usage.empty() ? pn.type->outputs.size() : 1;
-    if (c.outputs.size() != expected)
-      throw EvalError(fmt::format("node '{}' ({}): kernel produced {} outputs, expected {}", c.node_id, pn.type->name,
-                                  c.outputs.size(), expected));
-    for (std::size_t s = 0; s < c.outputs.size(); ++s) {
-      at::Tensor& o = c.outputs[s];
-      if (!o.defined() || o.dim() != 4 || o.size(2) != c.res || o.size(3) != c.res)
-        throw EvalError(fmt::format("node '{}' ({}): output {} has shape [{}], expected [{}, C, {}, {}]", c.node_id,
-                                    pn.type->name, s, o.defined() ? fmt::format("{}", fmt::join(o.sizes(), ", ")) : "undefined",
-                                    c.batch, c.res, c.res));
-      if (o.size(0) == 1 && c.batch > 1) o = o.expand({c.batch, o.size(1), o.size(2), o.size(3)});
-      if (o.scalar_type() != c.dtype) o = o.to(c.dtype);
-    }
-  };
-  auto set_discrete = [&](NodeContext& c, std::int64_t row) {
-    for (const auto& [name, v] : discrete) {  // every element (int vectors have several)
-      std::vector<double>& d = c.discrete[name];
-      d.resize(static_cast<std::size_t>(v.size(1)));
-      for (std::int64_t k = 0; k < v.size(1); ++k) d[k] = static_cast<double>(v[row][k].item<std::int64_t>());
-    }
-  };
-
-  // Group batch rows by their discrete values.
-  std::vector<std::vector<std::int64_t>> groups;
-  if (discrete.empty() || B == 1) {
-    groups.push_back({});
-  } else {
-    std::map<std::vector<std::int64_t>, std::size_t> seen;
-    for (std::int64_t b = 0; b < B; ++b) {
-      std::vector<std::int64_t> keyv;
-      for (const auto& [name, v] : discrete)
-        for (std::int64_t k = 0; k < v.size(1); ++k) keyv.push_back(v[b][k].item<std::int64_t>());
-      auto [it, fresh] = seen.emplace(keyv, groups.size());
-      if (fresh) groups.emplace_back();
-      groups[it->second].push_back(b);
-    }
-    if (groups.size() == 1) groups[0].clear();
-  }
+  const std::vector<std::vector<std::int64_t>> groups = discrete_groups(discrete, B);
   if (groups.size() == 1) {
-    set_discrete(ctx, 0);
+    set_discrete(discrete, ctx, 0);
     call_kernel(pn, ctx);
-    check_outputs(ctx);
+    check_outputs(pn, ctx);
     return;
   }
 
@@ -244,9 +254,9 @@ void Evaluator::Impl::run_node(const PlannedNode& pn, NodeContext& ctx,
     for (auto& in : sub.inputs)
       if (in.defined()) in = (in.size(0) == 1 ? in.expand({B, in.size(1), in.size(2), in.size(3)}) : in).index_select(0, idx);
     for (auto& [name, v] : sub.continuous) v = v.index_select(0, idx);
-    set_discrete(sub, rows.front());
+    set_discrete(discrete, sub, rows.front());
     call_kernel(pn, sub);
-    check_outputs(sub);
+    check_outputs(pn, sub);
     parts.push_back(std::move(sub.outputs));
     order.insert(order.end(), rows.begin(), rows.end());
   }

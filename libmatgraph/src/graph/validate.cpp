@@ -70,15 +70,14 @@ void check_value(const Node& n, const ParamDef& d, const ParamValue& v, std::vec
   }
 }
 
-}  // namespace
-
-std::vector<Issue> check(const Graph& g, const Registry& reg) {
-  std::vector<Issue> out;
-  const auto& nodes = g.nodes();
+// Nodes: unique ids, known types, one node per output usage, known and valid parameters. Returns
+// whether every type is known; sets has_output.
+bool check_nodes(const Graph& g, const Registry& reg, bool& has_output, std::vector<Issue>& out) {
   std::set<std::string> ids;
   std::map<std::string, std::string> usage_owner;
-  bool has_output = false, all_known = true;
-  for (const auto& n : nodes) {
+  has_output = false;
+  bool all_known = true;
+  for (const auto& n : g.nodes()) {
     if (!ids.insert(n.id).second) out.push_back({n.id, "", "duplicate node id"});
     const NodeType* t = reg.find(n.type);
     if (!t) {
@@ -100,9 +99,12 @@ std::vector<Issue> check(const Graph& g, const Registry& reg) {
       check_value(n, *d, value, out);
     }
   }
-  if (!has_output) out.push_back({"", "", "the graph has no output node"});
+  return all_known;
+}
 
-  // Edges: endpoints, slots, duplicates, inputs fed twice.
+// Edges: endpoints, slots, duplicates, inputs fed twice, then required inputs left unconnected.
+// Returns whether every edge is well formed.
+bool check_edges(const Graph& g, const Registry& reg, std::vector<Issue>& out) {
   bool edges_ok = true;
   std::map<std::pair<std::string, std::string>, const Edge*> fed;
   for (const auto& e : g.edges()) {
@@ -136,22 +138,18 @@ std::vector<Issue> check(const Graph& g, const Registry& reg) {
       edges_ok = false;
     }
   }
-  for (const auto& n : nodes) {
+  for (const auto& n : g.nodes()) {
     const NodeType* t = reg.find(n.type);
     if (!t) continue;
     for (const auto& s : t->inputs)
       if (s.required && !fed.count({n.id, s.name})) out.push_back({n.id, s.name, "required input is not connected"});
   }
 
-  if (!edges_ok) return out;
-  try {
-    topological_order(g);
-  } catch (const ValidationError& e) {
-    out.push_back({"", "", e.what()});
-    return out;
-  }
-  if (!all_known || !out.empty()) return out;
+  return edges_ok;
+}
 
+// Channel kinds: a colour image cannot feed a grayscale-only slot.
+void check_kinds(const Graph& g, const Registry& reg, std::vector<Issue>& out) {
   // Channel kinds: a colour image cannot feed a grayscale-only slot.
   auto kinds = output_kinds(g, reg);
   for (const auto& e : g.edges()) {
@@ -164,6 +162,24 @@ std::vector<Issue> check(const Graph& g, const Registry& reg) {
                                  "'grayscaleconversion' node)",
                                  e.from_node, e.from_slot)});
   }
+}
+
+}  // namespace
+
+std::vector<Issue> check(const Graph& g, const Registry& reg) {
+  std::vector<Issue> out;
+  bool has_output = false;
+  const bool all_known = check_nodes(g, reg, has_output, out);
+  if (!has_output) out.push_back({"", "", "the graph has no output node"});
+  if (!check_edges(g, reg, out)) return out;
+  try {
+    topological_order(g);
+  } catch (const ValidationError& e) {
+    out.push_back({"", "", e.what()});
+    return out;
+  }
+  if (!all_known || !out.empty()) return out;
+  check_kinds(g, reg, out);
   return out;
 }
 
