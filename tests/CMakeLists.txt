@@ -3,14 +3,15 @@ include(Catch)
 
 # Listed explicitly; the test `sources.listed` below fails when a .cpp of cpp/ is missing here.
 add_executable(matgraph_tests
-  cpp/support.cpp cpp/test_main.cpp
+  cpp/support.cpp cpp/test_main.cpp cpp/test_core.cpp
   cpp/test_dataset.cpp cpp/test_encode.cpp cpp/test_eval.cpp cpp/test_graph.cpp cpp/test_io.cpp cpp/test_losses.cpp
   cpp/test_models.cpp cpp/test_nodes.cpp cpp/test_nodes_atomic.cpp cpp/test_nodes_bricks.cpp cpp/test_nodes_extras.cpp
   cpp/test_nodes_filters.cpp cpp/test_nodes_materials.cpp cpp/test_nodes_normals_noises.cpp
   cpp/test_nodes_patterns_spots.cpp cpp/test_optim.cpp cpp/test_render.cpp cpp/test_sbs.cpp cpp/test_sequence.cpp)
 matgraph_target_defaults(matgraph_tests)
 target_link_libraries(matgraph_tests PRIVATE matgraph Catch2::Catch2 fmt::fmt)
-target_include_directories(matgraph_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cpp)
+# The core test reaches internal utilities (libmatgraph/src/core/*.hpp) that have no public header.
+target_include_directories(matgraph_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cpp ${PROJECT_SOURCE_DIR}/libmatgraph/src)
 target_compile_definitions(matgraph_tests PRIVATE
   MATGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MATGRAPH_CLI="$<TARGET_FILE:matgraph_cli>")
 target_precompile_headers(matgraph_tests PRIVATE <ATen/ATen.h> <catch2/catch.hpp>)

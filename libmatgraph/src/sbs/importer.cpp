@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "core/hash.hpp"
 #include "matgraph/sbs.hpp"
 #include "sbs/function_graph.hpp"
 #include "sbs/node_mapping.hpp"
@@ -61,12 +62,6 @@ std::string safe_id_part(const std::string& s) {
 std::string lower(std::string s) {
   for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return s;
-}
-
-std::uint64_t fnv(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
-  return h;
 }
 
 class Builder {
@@ -245,9 +240,16 @@ class Builder {
 
   void mapped_node(int i, const NodeType& t) {
     const SbsNode& n = g_.nodes[i];
-    const std::string label = n.label();
     int id = add("n" + n.uid, t.name, &t, n.pos);
+    map_params(n, id, t);
+    map_outputs(i, id, t);
+    map_inputs(n, id, t);
+    resolve_kinds(id);
+  }
 
+  // The node's parameters and parameter arrays (dynamic values evaluated), as the matgraph type's.
+  void map_params(const SbsNode& n, int id, const NodeType& t) {
+    const std::string label = n.label();
     for (const SbsParam& p : n.params) {
       const ParamDef* def = t.find_param_or_alias(p.name);
       if (!def) {
@@ -265,7 +267,7 @@ class Builder {
         ctx.inputs = &g_.inputs;
         ctx.sizelog2 = g_.sizelog2;
         ctx.seed = g_.randomseed.value_or(0);
-        ctx.salt = fnv(n.uid + "/" + p.name);
+        ctx.salt = core_detail::fnv1a(n.uid + "/" + p.name);
         FunctionResult r = evaluate_function(p.dyn, ctx, use_);
         if (!r.ok) {
           notes_.push_back(fmt::format("{}: parameter '{}': dynamic value not evaluated ({}); the default is used", label,
@@ -288,6 +290,11 @@ class Builder {
     if (n.has_params_graph)
       notes_.push_back(fmt::format("{}: its parameter graph (paramsGraphs, FX-Map script) is not imported", label));
 
+  }
+
+  void map_outputs(int i, int id, const NodeType& t) {
+    const SbsNode& n = g_.nodes[i];
+    const std::string label = n.label();
     // Outputs: one output is that output; several map by the library output's identifier.
     for (std::size_t k = 0; k < n.outputs.size(); ++k) {
       int slot = 0;
@@ -306,6 +313,10 @@ class Builder {
       src_[i][k] = {id, slot};
     }
 
+  }
+
+  void map_inputs(const SbsNode& n, int id, const NodeType& t) {
+    const std::string label = n.label();
     // Inputs by identifier.
     std::set<std::string> fed;
     for (const auto& c : n.inputs) {
@@ -335,7 +346,6 @@ class Builder {
       notes_.push_back(fmt::format("{}: input '{}' is not connected in the file; fed {}, as Substance reads an empty input",
                                    label, s.name, color ? "transparent black" : "black"));
     }
-    resolve_kinds(id);
   }
 
   void apply(OutNode& o, const NodeType& t, const ParamDef& def, const Conversion& c, const std::string& label,
@@ -399,7 +409,7 @@ class Builder {
     if (!color && !input_bridge && noise && noise->outputs.size() == 1 && noise->outputs[0].kind == OutputKindRule::Gray) {
       id = add("n" + n.uid, noise->name, noise, n.pos);
       if (const ParamDef* d = noise->find_param("randomseed")) {
-        double seed = static_cast<double>(fnv(n.uid) % 1000);
+        double seed = static_cast<double>(core_detail::fnv1a(n.uid) % 1000);
         for (const auto& p : n.params)
           if (p.name == "randomseed" && !p.dynamic && !p.constant.v.empty()) seed = p.constant.v[0];
         nodes_[id].params["randomseed"] = ParamValue::integer(static_cast<std::int64_t>(std::clamp(seed, d->min, d->max)));
