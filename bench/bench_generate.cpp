@@ -31,10 +31,11 @@ int main(int argc, char** argv) {
   if (!model_dir.empty()) own = std::make_unique<Model>(Model::load(model_dir));
   const Model& m = own ? *own : Model::default_model();
   const auto enc = make_encoder(m.encoder());
-  const at::Tensor prompt = enc->encode(read_image(std::string(MATGRAPH_SOURCE_DIR) + "/examples/prompts/bricks_photo.png"));
+  const at::Tensor prompt =
+      enc->encode(read_image(std::string(MATGRAPH_SOURCE_DIR) + "/examples/prompts/bricks_photo.png"));
   fmt::print("threads {}  model {}\n", num_threads(), model_dir.empty() ? "default" : model_dir);
-  fmt::print("{:<14} {:>6} {:>7} {:>9} {:>8} {:>8} {:>8} {:>8} {:>6}\n", "condition", "batch", "graphs", "s/graph", "nodes", "edges",
-             "params", "total s", "ok");
+  fmt::print("{:<14} {:>6} {:>7} {:>9} {:>8} {:>8} {:>8} {:>8} {:>6}\n", "condition", "batch", "graphs", "s/graph",
+             "nodes", "edges", "params", "total s", "ok");
   for (const bool conditioned : {false, true})
     for (const int batch : {1, 32}) {
       SampleOptions o;
@@ -50,10 +51,12 @@ int main(int argc, char** argv) {
       const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       int ok = 0;
       for (const auto& g : s) ok += g.ok;
-      fmt::print("{:<14} {:>6} {:>7} {:>9.4f} {:>8.2f} {:>8.2f} {:>8.2f} {:>8.2f} {:>6}\n", conditioned ? (guidance == 1.0 && param_guidance == 1.0 ? std::string("image")
-                                                                    : fmt::format("image w={}/{}", guidance, param_guidance))
-                             : std::string("unconditional"), batch,
-                 o.count, secs / o.count, t.nodes, t.edges, t.params, secs, ok);
+      fmt::print("{:<14} {:>6} {:>7} {:>9.4f} {:>8.2f} {:>8.2f} {:>8.2f} {:>8.2f} {:>6}\n",
+                 conditioned ? (guidance == 1.0 && param_guidance == 1.0
+                                    ? std::string("image")
+                                    : fmt::format("image w={}/{}", guidance, param_guidance))
+                             : std::string("unconditional"),
+                 batch, o.count, secs / o.count, t.nodes, t.edges, t.params, secs, ok);
     }
   return 0;
 }

@@ -54,16 +54,16 @@ extern "C" {
 
 /** The result of a fallible call: MG_OK or a negative error code. */
 typedef enum mg_status {
-  MG_OK = 0,                     /**< success */
-  MG_ERR_INVALID_ARGUMENT = -1,  /**< a NULL pointer, out-of-range value or unknown struct_version */
-  MG_ERR_PARSE = -2,             /**< malformed graph JSON, wrong format tag or version */
-  MG_ERR_VALIDATION = -3,        /**< the graph breaks a structural rule (see mg_last_error()) */
-  MG_ERR_IO = -4,                /**< a file could not be read or written */
-  MG_ERR_EVAL = -5,              /**< evaluation or rendering failed (bad resolution, ...) */
-  MG_ERR_BUFFER_TOO_SMALL = -6,  /**< the caller's buffer is smaller than *needed; nothing written */
-  MG_ERR_NOT_FOUND = -7,         /**< no such node, parameter or map */
-  MG_ERR_MODEL = -8,             /**< a model or weights file is missing, corrupt or of the wrong layout */
-  MG_ERR_INTERNAL = -99          /**< an unexpected failure inside the library */
+  MG_OK = 0,                    /**< success */
+  MG_ERR_INVALID_ARGUMENT = -1, /**< a NULL pointer, out-of-range value or unknown struct_version */
+  MG_ERR_PARSE = -2,            /**< malformed graph JSON, wrong format tag or version */
+  MG_ERR_VALIDATION = -3,       /**< the graph breaks a structural rule (see mg_last_error()) */
+  MG_ERR_IO = -4,               /**< a file could not be read or written */
+  MG_ERR_EVAL = -5,             /**< evaluation or rendering failed (bad resolution, ...) */
+  MG_ERR_BUFFER_TOO_SMALL = -6, /**< the caller's buffer is smaller than *needed; nothing written */
+  MG_ERR_NOT_FOUND = -7,        /**< no such node, parameter or map */
+  MG_ERR_MODEL = -8,            /**< a model or weights file is missing, corrupt or of the wrong layout */
+  MG_ERR_INTERNAL = -99         /**< an unexpected failure inside the library */
 } mg_status;
 
 /**
@@ -247,8 +247,8 @@ MG_API mg_render_params mg_render_default_params(void);
  * Renders the maps (missing PBR maps take their defaults) into the caller's array `buf` of
  * `count` floats: H x W x 3 interleaved sRGB values in [0,1], row-major, top row first.
  * Sets *needed to H * W * 3 whenever the arguments are valid; returns MG_ERR_BUFFER_TOO_SMALL
- * (writing nothing) if count is less (buf may be NULL when count is 0, to query). MG_ERR_INVALID_ARGUMENT for an unknown
- * struct_version, normal_format or model; MG_ERR_EVAL if rendering fails.
+ * (writing nothing) if count is less (buf may be NULL when count is 0, to query). MG_ERR_INVALID_ARGUMENT for an
+ * unknown struct_version, normal_format or model; MG_ERR_EVAL if rendering fails.
  */
 MG_API mg_status mg_maps_render(const mg_maps* maps, const mg_render_params* params, float* buf, size_t count,
                                 size_t* needed);
@@ -369,9 +369,9 @@ MG_API mg_generate_params mg_generate_default_params(void);
  * Returns MG_ERR_INVALID_ARGUMENT for NULL or bad arguments, MG_ERR_MODEL for a model that is not
  * fully trained.
  */
-MG_API mg_status mg_generate(const mg_model* model, const float* prompt_hwc, int32_t width, int32_t height, int32_t channels,
-                             const mg_generate_params* params, mg_graph** graphs, size_t graphs_cap, size_t* count_out,
-                             double* distances);
+MG_API mg_status mg_generate(const mg_model* model, const float* prompt_hwc, int32_t width, int32_t height,
+                             int32_t channels, const mg_generate_params* params, mg_graph** graphs, size_t graphs_cap,
+                             size_t* count_out, double* distances);
 
 #ifdef __cplusplus
 } /* extern "C" */

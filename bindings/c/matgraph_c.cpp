@@ -8,8 +8,8 @@
 
 #include <algorithm>
 #include <cstring>
-#include <memory>
 #include <limits>
+#include <memory>
 #include <new>
 #include <string>
 #include <utility>
@@ -112,7 +112,8 @@ mg_status guard(const char* function, F&& f, mg_status generic = MG_ERR_INTERNAL
 template <class T>
 void check_buffer(const T* buf, std::size_t cap, const std::size_t* needed, const char* function, const char* name) {
   require(needed, function, "needed");
-  if (!buf && cap != 0) fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: '{}' is NULL but its capacity is {}", function, name, cap));
+  if (!buf && cap != 0)
+    fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: '{}' is NULL but its capacity is {}", function, name, cap));
 }
 
 mg_status copy_text(const std::string& text, char* buf, std::size_t cap, std::size_t* needed, const char* function) {
@@ -274,7 +275,8 @@ MG_API mg_status mg_graph_set_param(mg_graph* graph, const char* node, const cha
     require(graph, fn, "graph");
     require(node, fn, "node");
     require(param, fn, "param");
-    if (!values && count != 0) fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: 'values' is NULL but count is {}", fn, count));
+    if (!values && count != 0)
+      fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: 'values' is NULL but count is {}", fn, count));
     const matgraph::Node* n = nullptr;
     const matgraph::ParamDef* d = find_def(graph->graph, node, param, &n, fn);
     if (!matgraph::Registry::global().find(n->type))
@@ -287,8 +289,9 @@ MG_API mg_status mg_graph_set_param(mg_graph* graph, const char* node, const cha
       case matgraph::ParamType::Bool:
       case matgraph::ParamType::Enum:
         if (count != width)
-          fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: '{}/{}' is a {} parameter and takes {} value{}, got {}", fn, node,
-                                                    param, matgraph::to_string(d->type), width, width == 1 ? "" : "s", count));
+          fail(MG_ERR_INVALID_ARGUMENT,
+               fmt::format("{}: '{}/{}' is a {} parameter and takes {} value{}, got {}", fn, node, param,
+                           matgraph::to_string(d->type), width, width == 1 ? "" : "s", count));
         break;
       case matgraph::ParamType::FloatVec:
         if (count != width)
@@ -319,9 +322,10 @@ MG_API mg_status mg_graph_get_param(const mg_graph* graph, const char* node, con
     const matgraph::ParamDef* d = find_def(graph->graph, node, param, &n, fn);
     std::vector<double> v;
     auto set = n->params.find(param);
-    if (set != n->params.end()) v = set->second.values;          // set on the node (known or not)
-    else if (d) v = matgraph::default_value(*d).values;           // the type's default
-    else fail(MG_ERR_NOT_FOUND, fmt::format("{}: node '{}' (type '{}') has no parameter '{}'", fn, node, n->type, param));
+    if (set != n->params.end()) v = set->second.values;  // set on the node (known or not)
+    else if (d) v = matgraph::default_value(*d).values;  // the type's default
+    else
+      fail(MG_ERR_NOT_FOUND, fmt::format("{}: node '{}' (type '{}') has no parameter '{}'", fn, node, n->type, param));
     *needed = v.size();
     if (cap < v.size())
       fail(MG_ERR_BUFFER_TOO_SMALL, fmt::format("{}: buffer of {} values, {} needed", fn, cap, v.size()));
@@ -356,10 +360,12 @@ MG_API mg_status mg_graph_evaluate(const mg_graph* graph, const mg_eval_params* 
         require(params, fn, "params");
         require(out, fn, "out");
         if (params->struct_version != MG_EVAL_PARAMS_VERSION)
-          fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: unknown mg_eval_params struct_version {} (this library knows {})",
-                                                    fn, params->struct_version, MG_EVAL_PARAMS_VERSION));
+          fail(MG_ERR_INVALID_ARGUMENT,
+               fmt::format("{}: unknown mg_eval_params struct_version {} (this library knows {})", fn,
+                           params->struct_version, MG_EVAL_PARAMS_VERSION));
         if (params->threads < 0)
-          fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: threads is {}; use 0 for the current setting", fn, params->threads));
+          fail(MG_ERR_INVALID_ARGUMENT,
+               fmt::format("{}: threads is {}; use 0 for the current setting", fn, params->threads));
         const matgraph::ScopedNumThreads threads(params->threads);  // for this call only
         matgraph::EvalOptions opts;
         opts.resolution = params->resolution;
@@ -462,7 +468,8 @@ MG_API mg_status mg_maps_render(const mg_maps* maps, const mg_render_params* par
         opts.light_intensity = params->light_intensity;
         opts.plane_size = params->plane_size;
         opts.camera_height = params->camera_height;
-        opts.normal_format = params->normal_format == 1 ? matgraph::NormalFormat::OpenGL : matgraph::NormalFormat::DirectX;
+        opts.normal_format =
+            params->normal_format == 1 ? matgraph::NormalFormat::OpenGL : matgraph::NormalFormat::DirectX;
         opts.model = params->model == 1 ? matgraph::ShadingModel::CookTorrance : matgraph::ShadingModel::ColocatedGGX;
         at::NoGradGuard no_grad;
         return copy_hwc(matgraph::render(maps->maps, opts), buf, count, needed, fn);
@@ -522,16 +529,19 @@ MG_API mg_status mg_optimize(const mg_graph* graph, const float* target_hwc, int
         require(target_hwc, fn, "target_hwc");
         require(params, fn, "params");
         require(out, fn, "out");
-        if (!losses && losses_cap != 0) fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: 'losses' is NULL but losses_cap is {}", fn, losses_cap));
+        if (!losses && losses_cap != 0)
+          fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: 'losses' is NULL but losses_cap is {}", fn, losses_cap));
         if (params->struct_version != MG_OPTIMIZE_PARAMS_VERSION)
-          fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: unknown mg_optimize_params struct_version {} (this library knows {})",
-                                                    fn, params->struct_version, MG_OPTIMIZE_PARAMS_VERSION));
+          fail(MG_ERR_INVALID_ARGUMENT,
+               fmt::format("{}: unknown mg_optimize_params struct_version {} (this library knows {})", fn,
+                           params->struct_version, MG_OPTIMIZE_PARAMS_VERSION));
         if (width < 16 || height < 16 || width > 65536 || height > 65536)
           fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: target size {} x {} outside 16..65536", fn, width, height));
         if (channels != 1 && channels != 3 && channels != 4)
           fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: channels must be 1, 3 or 4, got {}", fn, channels));
         if (params->threads < 0)
-          fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: threads is {}; use 0 for the current setting", fn, params->threads));
+          fail(MG_ERR_INVALID_ARGUMENT,
+               fmt::format("{}: threads is {}; use 0 for the current setting", fn, params->threads));
         if (params->steps < 0) fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: steps is {}", fn, params->steps));
         const matgraph::ScopedNumThreads threads(params->threads);  // for this call only
         matgraph::OptimizeOptions o;
@@ -546,7 +556,9 @@ MG_API mg_status mg_optimize(const mg_graph* graph, const float* target_hwc, int
         if (params->progress) {
           mg_progress_fn cb = params->progress;
           void* user = params->user_data;
-          o.progress = [cb, user](const matgraph::OptimizeProgress& p) { return cb(p.step, p.steps, p.loss, user) != 0; };
+          o.progress = [cb, user](const matgraph::OptimizeProgress& p) {
+            return cb(p.step, p.steps, p.loss, user) != 0;
+          };
         }
         const at::Tensor target = at::from_blob(const_cast<float*>(target_hwc), {height, width, channels}, at::kFloat)
                                       .permute({2, 0, 1})
@@ -607,9 +619,9 @@ MG_API mg_generate_params mg_generate_default_params(void) {
   return p;
 }
 
-MG_API mg_status mg_generate(const mg_model* model, const float* prompt_hwc, int32_t width, int32_t height, int32_t channels,
-                             const mg_generate_params* params, mg_graph** graphs, size_t graphs_cap, size_t* count_out,
-                             double* distances) {
+MG_API mg_status mg_generate(const mg_model* model, const float* prompt_hwc, int32_t width, int32_t height,
+                             int32_t channels, const mg_generate_params* params, mg_graph** graphs, size_t graphs_cap,
+                             size_t* count_out, double* distances) {
   constexpr const char* fn = "mg_generate";
   if (count_out) *count_out = 0;
   return guard(
@@ -617,21 +629,29 @@ MG_API mg_status mg_generate(const mg_model* model, const float* prompt_hwc, int
       [&] {
         require(params, fn, "params");
         require(count_out, fn, "count_out");
-        if (!graphs && graphs_cap != 0) fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: 'graphs' is NULL but graphs_cap is {}", fn, graphs_cap));
+        if (!graphs && graphs_cap != 0)
+          fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: 'graphs' is NULL but graphs_cap is {}", fn, graphs_cap));
         if (params->struct_version != MG_GENERATE_PARAMS_VERSION)
-          fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: unknown mg_generate_params struct_version {} (this library knows {})", fn,
-                                                    params->struct_version, MG_GENERATE_PARAMS_VERSION));
-        if (params->count < 1 || params->batch < 1 || params->max_attempts < 0 || params->candidates < 0 || params->threads < 0)
-          fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: count and batch must be positive, max_attempts and threads not negative", fn));
-        if (!(params->top_p > 0.0 && params->top_p <= 1.0)) fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: top_p must be in (0, 1]", fn));
+          fail(MG_ERR_INVALID_ARGUMENT,
+               fmt::format("{}: unknown mg_generate_params struct_version {} (this library knows {})", fn,
+                           params->struct_version, MG_GENERATE_PARAMS_VERSION));
+        if (params->count < 1 || params->batch < 1 || params->max_attempts < 0 || params->candidates < 0 ||
+            params->threads < 0)
+          fail(MG_ERR_INVALID_ARGUMENT,
+               fmt::format("{}: count and batch must be positive, max_attempts and threads not negative", fn));
+        if (!(params->top_p > 0.0 && params->top_p <= 1.0))
+          fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: top_p must be in (0, 1]", fn));
         if (params->resolution < 16 || params->resolution > 4096 || (params->resolution & (params->resolution - 1)))
           fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: resolution must be a power of two from 16 to 4096", fn));
         at::Tensor prompt;
         if (prompt_hwc) {
           if (width < 16 || height < 16 || width > 65536 || height > 65536)
             fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: prompt size {} x {} outside 16..65536", fn, width, height));
-          if (channels != 3 && channels != 4) fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: channels must be 3 or 4, got {}", fn, channels));
-          prompt = at::from_blob(const_cast<float*>(prompt_hwc), {height, width, channels}, at::kFloat).permute({2, 0, 1}).clone();
+          if (channels != 3 && channels != 4)
+            fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: channels must be 3 or 4, got {}", fn, channels));
+          prompt = at::from_blob(const_cast<float*>(prompt_hwc), {height, width, channels}, at::kFloat)
+                       .permute({2, 0, 1})
+                       .clone();
         }
         const matgraph::ScopedNumThreads threads(params->threads);  // for this call only
         const matgraph::Model& m = model ? *model->model : matgraph::Model::default_model();
@@ -647,7 +667,8 @@ MG_API mg_status mg_generate(const mg_model* model, const float* prompt_hwc, int
         matgraph::GenerateResult r = matgraph::generate(m, prompt, o);
         const std::size_t n = std::min(graphs_cap, r.materials.size());
         std::vector<std::unique_ptr<mg_graph>> made;
-        for (std::size_t i = 0; i < n; ++i) made.push_back(std::make_unique<mg_graph>(mg_graph{std::move(r.materials[i].graph)}));
+        for (std::size_t i = 0; i < n; ++i)
+          made.push_back(std::make_unique<mg_graph>(mg_graph{std::move(r.materials[i].graph)}));
         for (std::size_t i = 0; i < n; ++i) {
           graphs[i] = made[i].release();
           if (distances) distances[i] = r.materials[i].distance;

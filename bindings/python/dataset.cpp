@@ -52,10 +52,8 @@ void bind_dataset(py::module_& m) {
         at::Tensor t;
         if (py::isinstance<py::str>(images) || py::hasattr(images, "__fspath__"))
           t = matgraph::read_image(py::module_::import("os").attr("fspath")(images).cast<std::string>());
-        else if (THPVariable_Check(images.ptr()))
-          t = THPVariable_Unpack(images.ptr());
-        else
-          throw py::type_error("encode: expected an image path or a torch.Tensor (B x 3 x H x W or 3 x H x W)");
+        else if (THPVariable_Check(images.ptr())) t = THPVariable_Unpack(images.ptr());
+        else throw py::type_error("encode: expected an image path or a torch.Tensor (B x 3 x H x W or 3 x H x W)");
         auto enc = matgraph::make_encoder(encoder);
         py::gil_scoped_release nogil;
         return enc->encode(t);
@@ -76,8 +74,8 @@ void bind_dataset(py::module_& m) {
   m.def(
       "build_dataset",
       [](const std::vector<std::filesystem::path>& sources, const std::filesystem::path& out, int variations, int res,
-         int image_res, int jobs, std::pair<int, int> shard, std::uint64_t seed, double val_fraction, double dedup_threshold,
-         int batch, bool lenient_sbs, const std::string& encoder, py::object progress) {
+         int image_res, int jobs, std::pair<int, int> shard, std::uint64_t seed, double val_fraction,
+         double dedup_threshold, int batch, bool lenient_sbs, const std::string& encoder, py::object progress) {
         matgraph::DatasetOptions o;
         o.sources = paths(sources);
         o.out = out.string();
@@ -106,7 +104,8 @@ void bind_dataset(py::module_& m) {
           }
           if (print && p.units_done != last_units) {
             last_units = p.units_done;
-            py::print(py::str("dataset units {}/{}  samples {}  {:.0f} s").format(p.units_done, p.units_total, p.samples, p.elapsed_s),
+            py::print(py::str("dataset units {}/{}  samples {}  {:.0f} s")
+                          .format(p.units_done, p.units_total, p.samples, p.elapsed_s),
                       py::arg("file") = py::module_::import("sys").attr("stderr"), py::arg("flush") = true);
           }
           if (call) {
@@ -131,9 +130,9 @@ void bind_dataset(py::module_& m) {
         return counts_dict(c);
       },
       py::arg("sources"), py::arg("out"), py::arg("variations") = 100, py::arg("res") = 256, py::arg("image_res") = 64,
-      py::arg("jobs") = 0, py::arg("shard") = std::pair<int, int>{0, 1}, py::arg("seed") = 0, py::arg("val_fraction") = 0.1,
-      py::arg("dedup_threshold") = 0.01, py::arg("batch") = 8, py::arg("lenient_sbs") = true, py::arg("encoder") = "texture",
-      py::arg("progress") = false,
+      py::arg("jobs") = 0, py::arg("shard") = std::pair<int, int>{0, 1}, py::arg("seed") = 0,
+      py::arg("val_fraction") = 0.1, py::arg("dedup_threshold") = 0.01, py::arg("batch") = 8,
+      py::arg("lenient_sbs") = true, py::arg("encoder") = "texture", py::arg("progress") = false,
       "Builds (or resumes) a dataset from folders or files of .sbs / .json graphs into `out`, as\n"
       "`matgraph dataset build`. shard=(i, N) builds every N-th unit from i. progress: True prints a line per\n"
       "unit; a callable gets a dict and may return False to stop (the folder stays resumable). Returns the\n"
@@ -143,7 +142,8 @@ void bind_dataset(py::module_& m) {
       [](const std::vector<std::filesystem::path>& shards, const std::filesystem::path& out) {
         return counts_dict(matgraph::merge_datasets(paths(shards), out.string()));
       },
-      py::arg("shards"), py::arg("out"), "Merges the shard folders of one build into `out` (as `matgraph dataset merge`).");
+      py::arg("shards"), py::arg("out"),
+      "Merges the shard folders of one build into `out` (as `matgraph dataset merge`).");
 
   m.def(
       "clean_graph",
@@ -201,10 +201,13 @@ void bind_dataset(py::module_& m) {
           },
           py::arg("index"), "Sample `index` as a dict (graph, condition, image, caption, ids).")
       .def("manifest", &matgraph::Dataset::manifest_json, "The dataset's manifest.json text.")
-      .def("conditions", [](const matgraph::Dataset& d) {
-        py::gil_scoped_release nogil;
-        return d.conditions();
-      }, "Every condition vector of the split, N x dim.")
+      .def(
+          "conditions",
+          [](const matgraph::Dataset& d) {
+            py::gil_scoped_release nogil;
+            return d.conditions();
+          },
+          "Every condition vector of the split, N x dim.")
       .def("base_ids", &matgraph::Dataset::base_ids, "The base graph id of every sample of the split.");
 }
 

@@ -32,13 +32,9 @@ std::string repr_of(py::handle h) { return py::repr(h).cast<std::string>(); }
                         "): expected " + expected + ", got " + repr_of(got));
 }
 
-bool is_number(py::handle h) {
-  return py::isinstance<py::float_>(h) || py::isinstance<py::int_>(h);
-}
+bool is_number(py::handle h) { return py::isinstance<py::float_>(h) || py::isinstance<py::int_>(h); }
 
-bool is_sequence(py::handle h) {
-  return (py::isinstance<py::list>(h) || py::isinstance<py::tuple>(h));
-}
+bool is_sequence(py::handle h) { return (py::isinstance<py::list>(h) || py::isinstance<py::tuple>(h)); }
 
 // numpy arrays and scalars, torch tensors: anything with tolist() becomes plain Python values.
 py::object plain(py::handle h) {
@@ -228,14 +224,17 @@ GraphClass bind_graph(py::module_& m) {
       .def_static(
           "load", [](const std::filesystem::path& p) { return Graph::load(p.string()); }, py::arg("path"),
           "Reads a JSON graph file. IoError if unreadable, ParseError if malformed.")
-      .def_static("from_json", [](const std::string& text) { return Graph::from_json(text); }, py::arg("text"),
-                  "Parses JSON graph text. ParseError if malformed.")
+      .def_static(
+          "from_json", [](const std::string& text) { return Graph::from_json(text); }, py::arg("text"),
+          "Parses JSON graph text. ParseError if malformed.")
       .def(
           "save", [](const Graph& g, const std::filesystem::path& p) { g.save(p.string()); }, py::arg("path"),
           "Writes the graph as JSON. IoError on failure.")
-      .def("to_json", [](const Graph& g) { return g.to_json(); }, "The graph as JSON text (current format version).")
-      .def("validate", [](const Graph& g) { matgraph::validate(g); },
-           "Raises ValidationError listing every structural problem, if there are any.")
+      .def(
+          "to_json", [](const Graph& g) { return g.to_json(); }, "The graph as JSON text (current format version).")
+      .def(
+          "validate", [](const Graph& g) { matgraph::validate(g); },
+          "Raises ValidationError listing every structural problem, if there are any.")
       .def(
           "check",
           [](const Graph& g) {
@@ -258,7 +257,8 @@ GraphClass bind_graph(py::module_& m) {
             g.metadata_json = d.empty() ? "" : py::module_::import("json").attr("dumps")(d).cast<std::string>();
           },
           "Free-form JSON object kept with the graph (a dict).")
-      .def_property_readonly("nodes", &nodes_of, "Snapshot: a list of {'id', 'type', 'params'} dicts (set params only).")
+      .def_property_readonly("nodes", &nodes_of,
+                             "Snapshot: a list of {'id', 'type', 'params'} dicts (set params only).")
       .def_property_readonly("edges", &edges_of, "Snapshot: a list of (from_node, from_slot, to_node, to_slot).")
       .def(
           "add_node",
@@ -286,9 +286,11 @@ GraphClass bind_graph(py::module_& m) {
            "list of records. ValidationError for an unknown node or parameter or a value that does not fit.")
       .def("get_param", &get_param, py::arg("node"), py::arg("param"),
            "A parameter's value as set_param takes it (enums by name); the default where unset.")
-      .def("copy", [](const Graph& g) { return Graph(g); }, "An independent copy.")
+      .def(
+          "copy", [](const Graph& g) { return Graph(g); }, "An independent copy.")
       .def("__copy__", [](const Graph& g) { return Graph(g); })
-      .def("__deepcopy__", [](const Graph& g, py::dict) { return Graph(g); }, py::arg("memo"))
+      .def(
+          "__deepcopy__", [](const Graph& g, py::dict) { return Graph(g); }, py::arg("memo"))
       .def(
           "__eq__",
           [](const Graph& a, py::object b) -> py::object {

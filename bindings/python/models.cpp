@@ -42,31 +42,42 @@ std::vector<ModelPart> parts_arg(const std::string& s) {
 
 void bind_models(py::module_& m) {
   py::class_<Model>(m, "Model", "A trained (or new) set of the three generative models with its vocabulary.")
-      .def_static("load", [](const std::filesystem::path& p) { return Model::load(p.string()); }, py::arg("folder"),
-                  "Loads a model folder (config.json + weights.safetensors); ModelError if it is missing or corrupt.")
-      .def_static("default", [] { return &Model::default_model(); }, py::return_value_policy::reference,
-                  "The default model built into the library.")
-      .def("save", [](const Model& self, const std::filesystem::path& p) { self.save(p.string()); }, py::arg("folder"),
-           "Writes the model folder (config.json + weights.safetensors) that Model.load reads.")
+      .def_static(
+          "load", [](const std::filesystem::path& p) { return Model::load(p.string()); }, py::arg("folder"),
+          "Loads a model folder (config.json + weights.safetensors); ModelError if it is missing or corrupt.")
+      .def_static(
+          "default", [] { return &Model::default_model(); }, py::return_value_policy::reference,
+          "The default model built into the library.")
+      .def(
+          "save", [](const Model& self, const std::filesystem::path& p) { self.save(p.string()); }, py::arg("folder"),
+          "Writes the model folder (config.json + weights.safetensors) that Model.load reads.")
       .def_property_readonly("encoder", &Model::encoder, "Name of the condition encoder the model reads.")
       .def_property_readonly("condition_dim", &Model::condition_dim, "Length of the condition vectors the model reads.")
       .def_property_readonly("vocabulary", &Model::vocabulary, py::return_value_policy::copy,
                              "A copy of the model's Vocabulary.")
-      .def("trained", [](const Model& self, const std::string& part) { return self.trained(matgraph::model_part_from_string(part)); },
-           py::arg("part"), "Whether 'nodes', 'edges' or 'params' has trained weights.")
-      .def("num_parameters", [](const Model& self, const std::string& part) {
-             return self.num_parameters(matgraph::model_part_from_string(part));
-           }, py::arg("part"), "The number of weights of 'nodes', 'edges' or 'params'.")
+      .def(
+          "trained",
+          [](const Model& self, const std::string& part) {
+            return self.trained(matgraph::model_part_from_string(part));
+          },
+          py::arg("part"), "Whether 'nodes', 'edges' or 'params' has trained weights.")
+      .def(
+          "num_parameters",
+          [](const Model& self, const std::string& part) {
+            return self.num_parameters(matgraph::model_part_from_string(part));
+          },
+          py::arg("part"), "The number of weights of 'nodes', 'edges' or 'params'.")
       .def_property_readonly("training_info", &Model::training_info, "JSON text: how the model was trained.")
       .def("__repr__", [](const Model& self) {
-        return "<matgraph.Model encoder=" + self.encoder() + " types=" + std::to_string(self.vocabulary().num_types()) + ">";
+        return "<matgraph.Model encoder=" + self.encoder() + " types=" + std::to_string(self.vocabulary().num_types()) +
+               ">";
       });
 
   m.def(
       "train",
       [](const std::filesystem::path& data, const std::filesystem::path& out, const std::string& model, int epochs,
-         std::optional<int> node_epochs, std::optional<int> edge_epochs, std::optional<int> param_epochs, int batch, double lr,
-         bool resume, std::int64_t max_samples, std::uint64_t seed, int validations, py::object progress,
+         std::optional<int> node_epochs, std::optional<int> edge_epochs, std::optional<int> param_epochs, int batch,
+         double lr, bool resume, std::int64_t max_samples, std::uint64_t seed, int validations, py::object progress,
          double condition_lr_scale, const std::string& keep, std::int64_t max_steps) {
         matgraph::TrainOptions o;
         o.data = data.string();
@@ -83,7 +94,8 @@ void bind_models(py::module_& m) {
         o.seed = seed;
         o.validations_per_epoch = validations;
         o.condition_lr_scale = condition_lr_scale;
-        if (keep != "best" && keep != "last") throw matgraph::Error("train: keep must be 'best' or 'last', got '" + keep + "'");
+        if (keep != "best" && keep != "last")
+          throw matgraph::Error("train: keep must be 'best' or 'last', got '" + keep + "'");
         o.keep_best = keep == "best";
         o.max_steps = max_steps;
         o.threads = matgraph::num_threads();
@@ -131,12 +143,14 @@ void bind_models(py::module_& m) {
         d["cancelled"] = r.cancelled;
         return d;
       },
-      py::arg("data"), py::arg("out"), py::kw_only(), py::arg("model") = "all", py::arg("epochs") = 4, py::arg("node_epochs") = py::none(),
-      py::arg("edge_epochs") = py::none(), py::arg("param_epochs") = py::none(), py::arg("batch") = 64, py::arg("lr") = 1e-3,
-      py::arg("resume") = false, py::arg("max_samples") = 0, py::arg("seed") = 0, py::arg("validations") = 2,
-      py::arg("progress") = py::none(), py::arg("condition_lr_scale") = 1.0, py::arg("keep") = "best", py::arg("max_steps") = 0,
+      py::arg("data"), py::arg("out"), py::kw_only(), py::arg("model") = "all", py::arg("epochs") = 4,
+      py::arg("node_epochs") = py::none(), py::arg("edge_epochs") = py::none(), py::arg("param_epochs") = py::none(),
+      py::arg("batch") = 64, py::arg("lr") = 1e-3, py::arg("resume") = false, py::arg("max_samples") = 0,
+      py::arg("seed") = 0, py::arg("validations") = 2, py::arg("progress") = py::none(),
+      py::arg("condition_lr_scale") = 1.0, py::arg("keep") = "best", py::arg("max_steps") = 0,
       "Trains 'nodes', 'edges', 'params' or 'all' on a dataset folder into a model folder (best validation\n"
-      "checkpoint, or keep='last' for the latest; train_log.csv, loss.png). progress(dict) may return False to stop (resume=True continues).\n"
+      "checkpoint, or keep='last' for the latest; train_log.csv, loss.png). progress(dict) may return False to stop "
+      "(resume=True continues).\n"
       "Returns a dict with one entry per part (losses, steps, seconds).");
 
   m.def(
@@ -152,13 +166,16 @@ void bind_models(py::module_& m) {
             prefixes.push_back(matgraph::prefix_of(prefix.cast<const matgraph::Graph&>(), mm.vocabulary(), k));
           } else {
             for (py::handle g : prefix) {
-              if (!py::isinstance<matgraph::Graph>(g)) throw py::type_error("prefix: expected a Graph or a list of Graphs");
+              if (!py::isinstance<matgraph::Graph>(g))
+                throw py::type_error("prefix: expected a Graph or a list of Graphs");
               prefixes.push_back(matgraph::prefix_of(g.cast<const matgraph::Graph&>(), mm.vocabulary(), k));
             }
           }
         }
         at::Tensor c;
-        if (!condition.is_none()) c = THPVariable_Check(condition.ptr()) ? THPVariable_Unpack(condition.ptr()) : throw py::type_error("condition: expected a torch.Tensor or None");
+        if (!condition.is_none())
+          c = THPVariable_Check(condition.ptr()) ? THPVariable_Unpack(condition.ptr())
+                                                 : throw py::type_error("condition: expected a torch.Tensor or None");
         matgraph::SampleOptions o;
         o.count = n;
         o.seed = seed;
@@ -179,16 +196,17 @@ void bind_models(py::module_& m) {
         for (auto& g : s) errors.append(g.error);
         return py::make_tuple(out, errors);
       },
-      py::arg("condition") = py::none(), py::kw_only(), py::arg("n") = 30, py::arg("model") = py::none(), py::arg("seed") = 0,
-      py::arg("top_p") = 0.9, py::arg("temperature") = 1.0, py::arg("batch") = 32, py::arg("prefix") = py::none(),
-      py::arg("keep") = "structure", py::arg("guidance") = 1.0, py::arg("param_guidance") = 1.0,
+      py::arg("condition") = py::none(), py::kw_only(), py::arg("n") = 30, py::arg("model") = py::none(),
+      py::arg("seed") = 0, py::arg("top_p") = 0.9, py::arg("temperature") = 1.0, py::arg("batch") = 32,
+      py::arg("prefix") = py::none(), py::arg("keep") = "structure", py::arg("guidance") = 1.0,
+      py::arg("param_guidance") = 1.0,
       "Samples n graphs for a condition vector (dim or n x dim; None: unconditional). Returns (graphs, errors):\n"
       "a graph is None where sampling hit a dead end, and errors[i] says why. No evaluation or ranking.\n"
       "prefix: a Graph (or one per sample) whose part named by keep is kept: 'nodes' (edges and parameters\n"
       "are sampled), 'structure' (nodes and edges: new parameters) or 'all'.");
 
-  auto gen = [](py::object image, int n, py::object model, std::uint64_t seed, int resolution, double top_p, int attempts,
-                int batch, int candidates, double guidance, double param_guidance) {
+  auto gen = [](py::object image, int n, py::object model, std::uint64_t seed, int resolution, double top_p,
+                int attempts, int batch, int candidates, double guidance, double param_guidance) {
     std::unique_ptr<Model> own;
     const Model& mm = model_arg(model, own);
     at::Tensor img;
@@ -212,17 +230,17 @@ void bind_models(py::module_& m) {
   };
   m.def(
       "generate",
-      [gen](py::object image, int n, py::object model, std::uint64_t seed, int resolution, double top_p, int attempts, int batch,
-            int candidates, double guidance, double param_guidance) {
+      [gen](py::object image, int n, py::object model, std::uint64_t seed, int resolution, double top_p, int attempts,
+            int batch, int candidates, double guidance, double param_guidance) {
         matgraph::GenerateResult r =
             gen(image, n, model, seed, resolution, top_p, attempts, batch, candidates, guidance, param_guidance);
         py::list out;
         for (auto& g : r.materials) out.append(py::cast(std::move(g.graph)));
         return out;
       },
-      py::arg("image") = py::none(), py::kw_only(), py::arg("n") = 30, py::arg("model") = py::none(), py::arg("seed") = 0,
-      py::arg("resolution") = 256, py::arg("top_p") = 0.9, py::arg("attempts") = 0, py::arg("batch") = 32, py::arg("candidates") = 0,
-      py::arg("guidance") = matgraph::GenerateOptions{}.guidance,
+      py::arg("image") = py::none(), py::kw_only(), py::arg("n") = 30, py::arg("model") = py::none(),
+      py::arg("seed") = 0, py::arg("resolution") = 256, py::arg("top_p") = 0.9, py::arg("attempts") = 0,
+      py::arg("batch") = 32, py::arg("candidates") = 0, py::arg("guidance") = matgraph::GenerateOptions{}.guidance,
       py::arg("param_guidance") = matgraph::GenerateOptions{}.param_guidance,
       "Generates n valid material graphs for an image prompt (path or 3 x H x W tensor in [0, 1]; None:\n"
       "unconditional), closest to the prompt first: the n closest of `candidates` usable ones (0: 2 n with\n"
@@ -231,8 +249,8 @@ void bind_models(py::module_& m) {
       "the parameters (negative: the same as guidance).");
   m.def(
       "generate_materials",
-      [gen](py::object image, int n, py::object model, std::uint64_t seed, int resolution, double top_p, int attempts, int batch,
-            int candidates, double guidance, double param_guidance) {
+      [gen](py::object image, int n, py::object model, std::uint64_t seed, int resolution, double top_p, int attempts,
+            int batch, int candidates, double guidance, double param_guidance) {
         matgraph::GenerateResult r =
             gen(image, n, model, seed, resolution, top_p, attempts, batch, candidates, guidance, param_guidance);
         py::list mats;
@@ -255,14 +273,19 @@ void bind_models(py::module_& m) {
         d["evaluate_seconds"] = r.evaluate_seconds;
         return d;
       },
-      py::arg("image") = py::none(), py::kw_only(), py::arg("n") = 30, py::arg("model") = py::none(), py::arg("seed") = 0,
-      py::arg("resolution") = 256, py::arg("top_p") = 0.9, py::arg("attempts") = 0, py::arg("batch") = 32, py::arg("candidates") = 0,
-      py::arg("guidance") = matgraph::GenerateOptions{}.guidance,
+      py::arg("image") = py::none(), py::kw_only(), py::arg("n") = 30, py::arg("model") = py::none(),
+      py::arg("seed") = 0, py::arg("resolution") = 256, py::arg("top_p") = 0.9, py::arg("attempts") = 0,
+      py::arg("batch") = 32, py::arg("candidates") = 0, py::arg("guidance") = matgraph::GenerateOptions{}.guidance,
       py::arg("param_guidance") = matgraph::GenerateOptions{}.param_guidance,
       "Like generate, with every material's maps, render and descriptor distance, and the sampling counts.");
-  m.def("check_generated", [](const matgraph::Graph& g, int res) { py::gil_scoped_release nogil; return matgraph::check_generated(g, res); },
-        py::arg("graph"), py::arg("resolution") = 128,
-        "'' if the graph validates and evaluates to finite maps that are not all constant; otherwise why not.");
+  m.def(
+      "check_generated",
+      [](const matgraph::Graph& g, int res) {
+        py::gil_scoped_release nogil;
+        return matgraph::check_generated(g, res);
+      },
+      py::arg("graph"), py::arg("resolution") = 128,
+      "'' if the graph validates and evaluates to finite maps that are not all constant; otherwise why not.");
 }
 
 }  // namespace matgraph_py

@@ -40,11 +40,12 @@ PYBIND11_MODULE(_core, m) {
   g_error = add_exception(m, "Error", PyExc_RuntimeError, "Root of every error matgraph raises.");
   g_parse_error = add_exception(m, "ParseError", g_error,
                                 "A file or string could not be parsed (malformed JSON, wrong format version, ...).");
-  g_validation_error = add_exception(m, "ValidationError", g_error,
-                                     "A graph breaks a structural rule (cycle, unknown type, bad parameter value, ...).");
+  g_validation_error =
+      add_exception(m, "ValidationError", g_error,
+                    "A graph breaks a structural rule (cycle, unknown type, bad parameter value, ...).");
   g_io_error = add_exception(m, "IoError", g_error, "Reading or writing a file failed.");
-  g_eval_error = add_exception(m, "EvalError", g_error,
-                               "Evaluation failed (bad resolution, inconsistent parameter batch, ...).");
+  g_eval_error =
+      add_exception(m, "EvalError", g_error, "Evaluation failed (bad resolution, inconsistent parameter batch, ...).");
   g_model_error = add_exception(m, "ModelError", g_error, "A model file is missing, corrupt or of the wrong version.");
   g_import_error = add_exception(m, "SbsImportError", g_error,
                                  "A Substance graph uses node types or parameters matgraph does not implement "

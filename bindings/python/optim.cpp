@@ -11,10 +11,10 @@
 #include <vector>
 
 #include "bindings.hpp"
-#include "tensor_helpers.hpp"
 #include "matgraph/io.hpp"
 #include "matgraph/losses.hpp"
 #include "matgraph/optim.hpp"
+#include "tensor_helpers.hpp"
 
 namespace matgraph_py {
 
@@ -41,8 +41,8 @@ void bind_optim(py::module_& m) {
       .def_readonly("search_log", &matgraph::OptimizeResult::search_log, "Accepted discrete changes.")
       .def_readonly("seconds", &matgraph::OptimizeResult::seconds, "Wall time of the run in seconds.")
       .def("__repr__", [](const matgraph::OptimizeResult& r) {
-        return "<OptimizeResult loss " + std::to_string(r.initial_loss) + " -> " + std::to_string(r.best_loss) + " in " +
-               std::to_string(r.steps) + " steps>";
+        return "<OptimizeResult loss " + std::to_string(r.initial_loss) + " -> " + std::to_string(r.best_loss) +
+               " in " + std::to_string(r.steps) + " steps>";
       });
 
   m.def(
@@ -118,13 +118,13 @@ void bind_optim(py::module_& m) {
         return matgraph::perturb_parameters(g, amount, seed, frozen);
       },
       py::arg("graph"), py::arg("amount"), py::arg("seed") = 0, py::arg("frozen") = std::vector<std::string>{},
-        "A copy of the graph whose continuous parameters moved by up to +-amount of their range (uniform,\n"
-        "clamped), deterministic for a seed.");
+      "A copy of the graph whose continuous parameters moved by up to +-amount of their range (uniform,\n"
+      "clamped), deterministic for a seed.");
   m.def(
       "parameter_distance",
       [](const matgraph::Graph& a, const matgraph::Graph& b) { return matgraph::parameter_distance(a, b); },
       py::arg("a"), py::arg("b"),
-        "Mean absolute difference of two graphs' continuous parameters, each relative to its range.");
+      "Mean absolute difference of two graphs' continuous parameters, each relative to its range.");
   m.def(
       "loss",
       [](const std::string& name, const at::Tensor& image, py::object target, std::optional<std::filesystem::path> vgg,
@@ -156,7 +156,9 @@ void bind_optim(py::module_& m) {
   m.def(
       "write_safetensors",
       [](const std::filesystem::path& p, const std::map<std::string, at::Tensor>& tensors,
-         const std::map<std::string, std::string>& metadata) { matgraph::write_safetensors(p.string(), tensors, metadata); },
+         const std::map<std::string, std::string>& metadata) {
+        matgraph::write_safetensors(p.string(), tensors, metadata);
+      },
       py::arg("path"), py::arg("tensors"), py::arg("metadata") = std::map<std::string, std::string>{},
       "Writes {name: tensor} (and string metadata) as a safetensors file.");
   m.def(
@@ -167,7 +169,8 @@ void bind_optim(py::module_& m) {
         for (const auto& [k, v] : series) s.push_back({k, v});
         return matgraph::line_plot(s, title, log_y, width, height);
       },
-      py::arg("series"), py::arg("title") = "", py::arg("log_y") = false, py::arg("width") = 640, py::arg("height") = 400,
+      py::arg("series"), py::arg("title") = "", py::arg("log_y") = false, py::arg("width") = 640,
+      py::arg("height") = 400,
       "Draws {label: values} as a line plot, a 3 x height x width tensor (write it with write_image).");
 }
 

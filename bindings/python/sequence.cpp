@@ -26,12 +26,14 @@ void bind_sequence(py::module_& m) {
       .def_property_readonly("types", &Vocabulary::types, "The node type names, in token order.")
       .def_property_readonly("bins", &Vocabulary::bins, "Quantisation bins of every continuous parameter.")
       .def_property_readonly("node_vocab", &Vocabulary::node_vocab, "Node tokens: types, start, stop.")
-      .def_property_readonly("param_vocab", &Vocabulary::param_vocab, "Parameter tokens: bins, separator, array end, start, stop.")
+      .def_property_readonly("param_vocab", &Vocabulary::param_vocab,
+                             "Parameter tokens: bins, separator, array end, start, stop.")
       .def_property_readonly("max_outputs", &Vocabulary::max_outputs, "The most output slots of any node type.")
       .def("type_id", &Vocabulary::type_id, py::arg("type"), "The type id (token) of a node type name, or -1.")
       .def("__eq__", &Vocabulary::operator==, py::arg("other"))
       .def("__repr__", [](const Vocabulary& v) {
-        return "<matgraph.Vocabulary " + std::to_string(v.num_types()) + " types, " + std::to_string(v.bins()) + " bins>";
+        return "<matgraph.Vocabulary " + std::to_string(v.num_types()) + " types, " + std::to_string(v.bins()) +
+               " bins>";
       });
   m.def(
       "linearize",

@@ -13,10 +13,10 @@
 #include <vector>
 
 #include "bindings.hpp"
-#include "tensor_helpers.hpp"
 #include "matgraph/eval.hpp"
 #include "matgraph/io.hpp"
 #include "matgraph/render.hpp"
+#include "tensor_helpers.hpp"
 
 namespace matgraph_py {
 
@@ -66,7 +66,8 @@ Maps to_maps(const py::dict& d) {
     const auto& u = Maps::usages();
     const matgraph::NodeType* out = matgraph::Registry::global().find("output_" + k);
     if (std::find(u.begin(), u.end(), k) == u.end() && !(out && out->output_usage == k))
-      throw py::value_error("unknown map '" + k + "' (expected basecolor, normal, roughness, metallic, height or "
+      throw py::value_error("unknown map '" + k +
+                            "' (expected basecolor, normal, roughness, metallic, height or "
                             "another output usage such as ambientocclusion)");
     at::Tensor t = as_tensor(item.second, "map '" + k + "'");
     if (t.dim() == 3) t = t.unsqueeze(0);  // C x H x W: a batch of one
@@ -74,7 +75,6 @@ Maps to_maps(const py::dict& d) {
   }
   return m;
 }
-
 
 matgraph::EvalOptions eval_options(int res, std::optional<std::int64_t> seed, bool dbl) {
   matgraph::EvalOptions o;
@@ -116,9 +116,8 @@ auto run_evaluation(const matgraph::Evaluator* ev, const Graph* g, int res, cons
 
 py::dict evaluate_maps(const matgraph::Evaluator* ev, const Graph* g, int res, const std::optional<py::dict>& params,
                        std::optional<std::int64_t> seed, bool dbl) {
-  return from_maps(run_evaluation(ev, g, res, params, seed, dbl, [](const auto& e, const auto& o, const auto& p) {
-    return e.evaluate(o, p);
-  }));
+  return from_maps(run_evaluation(ev, g, res, params, seed, dbl,
+                                  [](const auto& e, const auto& o, const auto& p) { return e.evaluate(o, p); }));
 }
 
 std::map<std::string, at::Tensor> evaluate_outputs(const matgraph::Evaluator* ev, const Graph* g, int res,
@@ -197,14 +196,14 @@ void bind_tensors(py::module_& m, GraphClass& graph) {
       });
   def_evaluation(
       evaluator, "evaluate",
-      [](const matgraph::Evaluator& ev, int res, const std::optional<py::dict>& params, std::optional<std::int64_t> seed,
-         bool dbl) { return evaluate_maps(&ev, nullptr, res, params, seed, dbl); },
-                 "The maps, as Graph.evaluate returns them (same arguments), without re-planning the graph.");
+      [](const matgraph::Evaluator& ev, int res, const std::optional<py::dict>& params,
+         std::optional<std::int64_t> seed, bool dbl) { return evaluate_maps(&ev, nullptr, res, params, seed, dbl); },
+      "The maps, as Graph.evaluate returns them (same arguments), without re-planning the graph.");
   def_evaluation(
       evaluator, "evaluate_all",
-      [](const matgraph::Evaluator& ev, int res, const std::optional<py::dict>& params, std::optional<std::int64_t> seed,
-         bool dbl) { return evaluate_outputs(&ev, nullptr, res, params, seed, dbl); },
-                 "Every node's outputs keyed 'node:slot', as Graph.evaluate_all returns them.");
+      [](const matgraph::Evaluator& ev, int res, const std::optional<py::dict>& params,
+         std::optional<std::int64_t> seed, bool dbl) { return evaluate_outputs(&ev, nullptr, res, params, seed, dbl); },
+      "Every node's outputs keyed 'node:slot', as Graph.evaluate_all returns them.");
 
   m.def(
       "evaluate_batch",

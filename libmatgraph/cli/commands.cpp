@@ -13,18 +13,25 @@ namespace matgraph::cli {
 
 namespace {
 
-std::string accept_name(SlotAccept a) { return a == SlotAccept::Gray ? "gray" : a == SlotAccept::Color ? "color" : "any"; }
+std::string accept_name(SlotAccept a) {
+  return a == SlotAccept::Gray ? "gray" : a == SlotAccept::Color ? "color" : "any";
+}
 
 }  // namespace
 
-nlohmann::ordered_json write_contact_sheet(const std::string& path, const std::vector<at::Tensor>& images, int columns, int gap,
-                                           const std::vector<std::string>& labels, const std::vector<std::string>& shows) {
-  if (shows.size() != images.size()) throw Error(fmt::format("contact sheet: {} descriptions for {} images", shows.size(), images.size()));
+nlohmann::ordered_json write_contact_sheet(const std::string& path, const std::vector<at::Tensor>& images, int columns,
+                                           int gap, const std::vector<std::string>& labels,
+                                           const std::vector<std::string>& shows) {
+  if (shows.size() != images.size())
+    throw Error(fmt::format("contact sheet: {} descriptions for {} images", shows.size(), images.size()));
   std::vector<SheetTile> layout;
   write_image(path, contact_sheet(images, columns, gap, labels, &layout));
   nlohmann::ordered_json tiles = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < layout.size(); ++i)
-    tiles.push_back({{"label", labels.empty() ? "" : labels[i]}, {"shows", shows[i]}, {"x", layout[i].x}, {"y", layout[i].y},
+    tiles.push_back({{"label", labels.empty() ? "" : labels[i]},
+                     {"shows", shows[i]},
+                     {"x", layout[i].x},
+                     {"y", layout[i].y},
                      {"size", layout[i].size}});
   return tiles;
 }
@@ -70,12 +77,14 @@ void add_render_command(CLI::App& app) {
   };
   auto o = std::make_shared<Opts>();
   auto* cmd = app.add_subcommand("render", "Evaluate a graph and write its maps and a render");
-  cmd->add_option("graph", o->graph, "Graph file: matgraph JSON, or a Substance .sbs (imported on the fly)")->required();
+  cmd->add_option("graph", o->graph, "Graph file: matgraph JSON, or a Substance .sbs (imported on the fly)")
+      ->required();
   cmd->add_option("-o,--out", o->out, "Output directory (created if needed)")->required();
   cmd->add_flag("--lenient", o->lenient, ".sbs only: substitute fallbacks for unsupported nodes instead of failing");
   cmd->add_option("--res", o->res, "Resolution: a power of two from 16 to 4096")->capture_default_str();
   cmd->add_option("--seed", o->seed, "Graph random seed (default: the graph's own)");
-  cmd->add_flag("--profile", o->profile, "Also print the 15 slowest nodes (forward time, after one warm-up evaluation)");
+  cmd->add_flag("--profile", o->profile,
+                "Also print the 15 slowest nodes (forward time, after one warm-up evaluation)");
   cmd->add_option("--format", o->format, "png (8-bit), png16, exr (float), tif (8-bit), tif16")
       ->check(CLI::IsMember({"png", "png16", "exr", "tif", "tif16"}))
       ->capture_default_str();
@@ -109,7 +118,7 @@ void add_render_command(CLI::App& app) {
       }
     }
     std::string ext = o->format.substr(0, 3);
-    PixelFormat pf = o->format == "exr" ? PixelFormat::Float32
+    PixelFormat pf = o->format == "exr"                               ? PixelFormat::Float32
                      : (o->format == "png16" || o->format == "tif16") ? PixelFormat::UInt16
                                                                       : PixelFormat::UInt8;
     auto files = save_material(o->out, g, maps, img, ext, pf);

@@ -41,7 +41,8 @@ Graph load_any_graph(const std::string& path, bool lenient);
 /// Writes a contact sheet of `images` (labelled) to `path` and returns, for the command's results
 /// file, where each tile is and what it shows: [{"label", "shows", "x", "y", "size"}, ...], where
 /// `shows` names the file the tile is a picture of (a material folder's render, a prompt, a .sbs).
-nlohmann::ordered_json write_contact_sheet(const std::string& path, const std::vector<at::Tensor>& images, int columns, int gap,
-                                           const std::vector<std::string>& labels, const std::vector<std::string>& shows);
+nlohmann::ordered_json write_contact_sheet(const std::string& path, const std::vector<at::Tensor>& images, int columns,
+                                           int gap, const std::vector<std::string>& labels,
+                                           const std::vector<std::string>& shows);
 
 }  // namespace matgraph::cli

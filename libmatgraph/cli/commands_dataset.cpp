@@ -4,7 +4,6 @@
 
 #include <nlohmann/json.hpp>
 
-
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
@@ -39,11 +38,13 @@ class BuildBar {
       start_done_ = p.variations_done;
       first_ = false;
     }
-    const double frac = p.variations_total ? static_cast<double>(p.variations_done) / static_cast<double>(p.variations_total) : 1.0;
+    const double frac =
+        p.variations_total ? static_cast<double>(p.variations_done) / static_cast<double>(p.variations_total) : 1.0;
     const double rate = p.elapsed_s > 0 ? static_cast<double>(p.variations_done - start_done_) / p.elapsed_s : 0.0;
     const double eta = rate > 0 ? static_cast<double>(p.variations_total - p.variations_done) / rate : -1.0;
-    line_.show(fmt::format("dataset {} {:3.0f}%  units {}/{}  samples {}  {:.1f} renders/s  elapsed {}  ETA {}", bar(frac), 100.0 * frac,
-                           p.units_done, p.units_total, p.samples, rate, hms(p.elapsed_s), eta < 0 ? "?" : hms(eta)),
+    line_.show(fmt::format("dataset {} {:3.0f}%  units {}/{}  samples {}  {:.1f} renders/s  elapsed {}  ETA {}",
+                           bar(frac), 100.0 * frac, p.units_done, p.units_total, p.samples, rate, hms(p.elapsed_s),
+                           eta < 0 ? "?" : hms(eta)),
                p.units_done == p.units_total);
     return true;
   }
@@ -57,7 +58,8 @@ class BuildBar {
 
 void print_counts(const DatasetCounts& c) {
   for (const auto& k : c.step_order) std::cout << fmt::format("  {:<30} {:>9}\n", k, c.steps.at(k));
-  std::cout << fmt::format("  {:<30} {:>9}\n  {:<30} {:>9}\n  {:<30} {:>9}\n", "samples", c.samples, "train", c.train, "val", c.val);
+  std::cout << fmt::format("  {:<30} {:>9}\n  {:<30} {:>9}\n  {:<30} {:>9}\n", "samples", c.samples, "train", c.train,
+                           "val", c.val);
 }
 
 std::pair<int, int> parse_shard(const std::string& s) {
@@ -83,19 +85,27 @@ void add_build(CLI::App& parent) {
   };
   auto o = std::make_shared<Opts>();
   auto* cmd = parent.add_subcommand("build", "Build (or resume) a dataset from .sbs and .json base graphs");
-  cmd->add_option("--sources", o->sources, "Folders (searched recursively) or files of .sbs / .json graphs")->required();
+  cmd->add_option("--sources", o->sources, "Folders (searched recursively) or files of .sbs / .json graphs")
+      ->required();
   cmd->add_option("-o,--out", o->out, "Dataset folder (an interrupted build there resumes)")->required();
   cmd->add_option("--variations", o->variations, "Parameter sets per split graph (the first is the graph's own)")
-      ->check(CLI::Range(1, 100000))->capture_default_str();
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
   cmd->add_option("--res", o->res, "Evaluation and render resolution")->capture_default_str();
   cmd->add_option("--image-res", o->image_res, "Stored render size")->capture_default_str();
   cmd->add_option("--jobs", o->jobs, "Worker threads (default: all cores)")->check(CLI::Range(0, 256));
-  cmd->add_option("--shard", o->shard, "Build only shard i of N (units i, i+N, ...); merge the shards with `dataset merge`")
+  cmd->add_option("--shard", o->shard,
+                  "Build only shard i of N (units i, i+N, ...); merge the shards with `dataset merge`")
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "Seed of the split, augmentation and validation choice")->capture_default_str();
-  cmd->add_option("--val", o->val, "Share of topologies held out for validation")->check(CLI::Range(0.0, 0.99))->capture_default_str();
-  cmd->add_option("--dedup", o->dedup, "Mean squared map difference below which a sample is a duplicate")->capture_default_str();
-  cmd->add_option("--batch", o->batch, "Variations evaluated together")->check(CLI::Range(1, 1024))->capture_default_str();
+  cmd->add_option("--val", o->val, "Share of topologies held out for validation")
+      ->check(CLI::Range(0.0, 0.99))
+      ->capture_default_str();
+  cmd->add_option("--dedup", o->dedup, "Mean squared map difference below which a sample is a duplicate")
+      ->capture_default_str();
+  cmd->add_option("--batch", o->batch, "Variations evaluated together")
+      ->check(CLI::Range(1, 1024))
+      ->capture_default_str();
   cmd->add_option("--encoder", o->encoder, "Condition encoder")->capture_default_str();
   cmd->add_flag("--strict-sbs", o->strict, "Skip .sbs files that import only with fallbacks");
   cmd->add_flag("-q,--quiet", o->quiet, "No progress bar");
@@ -127,15 +137,16 @@ void add_build(CLI::App& parent) {
     bar.finish();
     for (const auto& p : c.problems) std::cerr << "  skipped " << p.path << ": " << p.message << "\n";
     if (!c.complete) {
-      std::cout << fmt::format("interrupted: {} of {} units built in {}; run the same command again to resume\n", c.units_done,
-                               c.units_total, o->out);
+      std::cout << fmt::format("interrupted: {} of {} units built in {}; run the same command again to resume\n",
+                               c.units_done, c.units_total, o->out);
       throw Error("dataset build interrupted");
     }
-    std::cout << fmt::format("built {} samples ({} train, {} val) from {} units in {:.1f} s -> {}{}\n", c.samples, c.train, c.val,
-                             c.units_total, c.seconds, o->out,
-                             d.shard_count > 1 ? fmt::format(" (shard {}/{}: merge all shards with `matgraph dataset merge`)",
-                                                             d.shard_index, d.shard_count)
-                                               : "");
+    std::cout << fmt::format("built {} samples ({} train, {} val) from {} units in {:.1f} s -> {}{}\n", c.samples,
+                             c.train, c.val, c.units_total, c.seconds, o->out,
+                             d.shard_count > 1
+                                 ? fmt::format(" (shard {}/{}: merge all shards with `matgraph dataset merge`)",
+                                               d.shard_index, d.shard_count)
+                                 : "");
     print_counts(c);
   });
 }
@@ -151,13 +162,15 @@ void add_merge(CLI::App& parent) {
   cmd->add_option("-o,--out", o->out, "New dataset folder")->required();
   cmd->callback([o] {
     DatasetCounts c = merge_datasets(o->shards, o->out);
-    std::cout << fmt::format("merged {} shards: {} samples ({} train, {} val) -> {}\n", o->shards.size(), c.samples, c.train, c.val, o->out);
+    std::cout << fmt::format("merged {} shards: {} samples ({} train, {} val) -> {}\n", o->shards.size(), c.samples,
+                             c.train, c.val, o->out);
     print_counts(c);
   });
 }
 
 // Histogram bins of width `w` as bar-chart rows ("40-49").
-std::vector<std::pair<std::string, double>> histogram(const std::vector<std::pair<std::int64_t, std::int64_t>>& values, std::int64_t w) {
+std::vector<std::pair<std::string, double>> histogram(const std::vector<std::pair<std::int64_t, std::int64_t>>& values,
+                                                      std::int64_t w) {
   std::map<std::int64_t, double> bins;
   for (const auto& [v, n] : values) bins[v / w] += static_cast<double>(n);
   std::vector<std::pair<std::string, double>> out;
@@ -196,7 +209,8 @@ void write_figures(const json& m, StatsFiles& files) {
     }
   }
   std::vector<std::pair<std::string, double>> tv(types.begin(), types.end());
-  std::sort(tv.begin(), tv.end(), [](auto& a, auto& b) { return a.second > b.second || (a.second == b.second && a.first < b.first); });
+  std::sort(tv.begin(), tv.end(),
+            [](auto& a, auto& b) { return a.second > b.second || (a.second == b.second && a.first < b.first); });
   if (tv.size() > 60) tv.resize(60);
   std::vector<std::pair<std::string, double>> cv(categories.begin(), categories.end());
   std::sort(cv.begin(), cv.end(), [](auto& a, auto& b) { return a.second > b.second; });
@@ -209,7 +223,8 @@ void write_figures(const json& m, StatsFiles& files) {
     files.save("nodes_per_graph.png", bar_chart(histogram(nodes, 5), "nodes per graph (samples)"));
     files.save("sequence_nodes.png", bar_chart(histogram(node_seq, 5), "node sequence length, tokens (samples)"));
     files.save("sequence_edges.png", bar_chart(histogram(edge_seq, 10), "edge sequence length, tokens (samples)"));
-    files.save("sequence_params.png", bar_chart(histogram(param_seq, 50), "parameter sequence length, tokens (samples)"));
+    files.save("sequence_params.png",
+               bar_chart(histogram(param_seq, 50), "parameter sequence length, tokens (samples)"));
   }
 }
 
@@ -246,13 +261,18 @@ void report_retrieval(const Dataset& all, const json& m, std::int64_t max, std::
   }
   std::map<std::string, std::int64_t> label_of;
   std::vector<std::int64_t> labels;
-  for (std::int64_t i : pick) labels.push_back(label_of.emplace(ids[static_cast<std::size_t>(i)], label_of.size()).first->second);
+  for (std::int64_t i : pick)
+    labels.push_back(label_of.emplace(ids[static_cast<std::size_t>(i)], label_of.size()).first->second);
   at::Tensor sel = cond.index_select(0, at::tensor(pick, at::kLong));
   auto r = retrieval_recall(sel, labels, {1, 5});
-  std::cout << fmt::format("  encoder '{}' retrieval over {} samples ({} base graphs): recall@1 {:.3f}, recall@5 {:.3f}\n",
-                           m["settings"]["encoder"]["name"].get<std::string>(), pick.size(), label_of.size(), r[0], r[1]);
-  report["retrieval"] = {{"encoder", m["settings"]["encoder"]}, {"samples", pick.size()}, {"base_graphs", label_of.size()},
-                         {"recall_at_1", r[0]}, {"recall_at_5", r[1]}};
+  std::cout << fmt::format(
+      "  encoder '{}' retrieval over {} samples ({} base graphs): recall@1 {:.3f}, recall@5 {:.3f}\n",
+      m["settings"]["encoder"]["name"].get<std::string>(), pick.size(), label_of.size(), r[0], r[1]);
+  report["retrieval"] = {{"encoder", m["settings"]["encoder"]},
+                         {"samples", pick.size()},
+                         {"base_graphs", label_of.size()},
+                         {"recall_at_1", r[0]},
+                         {"recall_at_5", r[1]}};
 }
 
 void add_stats(CLI::App& parent) {
@@ -263,11 +283,15 @@ void add_stats(CLI::App& parent) {
     std::uint64_t seed = 0;
   };
   auto o = std::make_shared<Opts>();
-  auto* cmd = parent.add_subcommand("stats", "Print a dataset's counts; write plots, a contact sheet and retrieval figures");
+  auto* cmd =
+      parent.add_subcommand("stats", "Print a dataset's counts; write plots, a contact sheet and retrieval figures");
   cmd->add_option("dir", o->dir, "Dataset folder")->required();
   cmd->add_option("-o,--out", o->out, "Folder for the plots (default: DIR/stats)");
-  cmd->add_option("--sheet", o->sheet, "Random samples on the contact sheet")->check(CLI::Range(0, 400))->capture_default_str();
-  cmd->add_option("--recall-max", o->recall_max, "Measure retrieval on at most this many samples (0: skip)")->capture_default_str();
+  cmd->add_option("--sheet", o->sheet, "Random samples on the contact sheet")
+      ->check(CLI::Range(0, 400))
+      ->capture_default_str();
+  cmd->add_option("--recall-max", o->recall_max, "Measure retrieval on at most this many samples (0: skip)")
+      ->capture_default_str();
   cmd->add_option("--seed", o->seed, "Seed for the sample choices")->capture_default_str();
   cmd->callback([o] {
     Dataset all(o->dir, "all");
@@ -278,9 +302,10 @@ void add_stats(CLI::App& parent) {
     if (ec) throw IoError(fmt::format("cannot create '{}': {}", files.out.string(), ec.message()));
     json report;
     std::cout << fmt::format("dataset {}: {} samples ({} train, {} val), {} units, format version {}\n", o->dir,
-                             m["samples"].get<std::int64_t>(), m["train"].get<std::int64_t>(), m["val"].get<std::int64_t>(),
-                             m["units"].size(), m["version"].get<int>());
-    for (const auto& [k, v] : m["counts"].items()) std::cout << fmt::format("  {:<30} {:>9}\n", k, v.get<std::int64_t>());
+                             m["samples"].get<std::int64_t>(), m["train"].get<std::int64_t>(),
+                             m["val"].get<std::int64_t>(), m["units"].size(), m["version"].get<int>());
+    for (const auto& [k, v] : m["counts"].items())
+      std::cout << fmt::format("  {:<30} {:>9}\n", k, v.get<std::int64_t>());
     report["counts"] = m["counts"];
     write_figures(m, files);
     std::mt19937_64 rng(o->seed);

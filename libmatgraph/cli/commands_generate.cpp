@@ -75,9 +75,10 @@ void write_generated(const GenerateArgs& a, const GenerateResult& r, const at::T
   }
   summary["invalid_reasons"] = r.invalid_reasons;
   if (!tiles.empty())
-    summary["contact_sheet"] = {{"file", "contact_sheet.png"},
-                                {"tiles", write_contact_sheet((fs::path(a.out) / "contact_sheet.png").string(), tiles,
-                                                              std::min<int>(6, static_cast<int>(tiles.size())), 4, labels, shows)}};
+    summary["contact_sheet"] = {
+        {"file", "contact_sheet.png"},
+        {"tiles", write_contact_sheet((fs::path(a.out) / "contact_sheet.png").string(), tiles,
+                                      std::min<int>(6, static_cast<int>(tiles.size())), 4, labels, shows)}};
   write_text_atomic((fs::path(a.out) / "results.json").string(), summary.dump(1) + "\n");
 }
 
@@ -92,45 +93,58 @@ void run_generate(const GenerateArgs& a) {
   GenerateOptions o = generate_options(a);
   const auto [wanted, total] = generate_budget(o, prompt.defined());
   o.progress = [line, wanted = wanted, total = total](int valid, int sampled) {
-    line->show(fmt::format("generate {} {}/{} usable, {} sampled (at most {})", bar(static_cast<double>(valid) / wanted), valid, wanted,
-                           sampled, total),
+    line->show(fmt::format("generate {} {}/{} usable, {} sampled (at most {})",
+                           bar(static_cast<double>(valid) / wanted), valid, wanted, sampled, total),
                true);
     return !g_interrupted.load();
   };
   GenerateResult r = generate(model, prompt, o);
   line->finish();
   write_generated(a, r, prompt);
-  std::cout << fmt::format("{} materials in {} (the closest of {} usable; {} sampled, {} invalid: {:.0f}% valid); sampling {:.2f} s "
-                           "({:.3f} s per graph), evaluation and ranking {:.2f} s\ncontact sheet: {}\n",
-                           r.materials.size(), a.out, r.candidates, r.sampled, r.invalid,
-                           r.sampled ? 100.0 * (r.sampled - r.invalid) / r.sampled : 0.0, r.sample_seconds,
-                           r.sampled ? r.sample_seconds / r.sampled : 0.0, r.evaluate_seconds,
-                           (fs::path(a.out) / "contact_sheet.png").string());
+  std::cout << fmt::format(
+      "{} materials in {} (the closest of {} usable; {} sampled, {} invalid: {:.0f}% valid); sampling {:.2f} s "
+      "({:.3f} s per graph), evaluation and ranking {:.2f} s\ncontact sheet: {}\n",
+      r.materials.size(), a.out, r.candidates, r.sampled, r.invalid,
+      r.sampled ? 100.0 * (r.sampled - r.invalid) / r.sampled : 0.0, r.sample_seconds,
+      r.sampled ? r.sample_seconds / r.sampled : 0.0, r.evaluate_seconds,
+      (fs::path(a.out) / "contact_sheet.png").string());
   if (static_cast<int>(r.materials.size()) < a.n)
-    throw Error(fmt::format("only {} of {} valid materials within {} samples (raise --attempts)", r.materials.size(), a.n, r.sampled));
+    throw Error(fmt::format("only {} of {} valid materials within {} samples (raise --attempts)", r.materials.size(),
+                            a.n, r.sampled));
 }
 
 }  // namespace
 
 void add_generate_command(CLI::App& app) {
   auto a = std::make_shared<GenerateArgs>();
-  auto* cmd = app.add_subcommand("generate", "Generate material graphs for an image prompt, or unconditionally without --image");
-  cmd->add_option("--image", a->image, "Prompt image (any format OpenImageIO reads); omit for unconditional generation");
-  cmd->add_option("-n,--count", a->n, "Materials to write (valid ones)")->check(CLI::Range(1, 10000))->capture_default_str();
+  auto* cmd = app.add_subcommand("generate",
+                                 "Generate material graphs for an image prompt, or unconditionally without --image");
+  cmd->add_option("--image", a->image,
+                  "Prompt image (any format OpenImageIO reads); omit for unconditional generation");
+  cmd->add_option("-n,--count", a->n, "Materials to write (valid ones)")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
   cmd->add_option("--model", a->model, "Model folder (default: the model built into the library)");
   cmd->add_option("--seed", a->seed, "Random seed (same seed, same graphs)")->capture_default_str();
-  cmd->add_option("--res", a->res, "Resolution of the maps and renders")->check(CLI::IsMember({16, 32, 64, 128, 256, 512, 1024, 2048}))->capture_default_str();
-  cmd->add_option("--top-p", a->top_p, "Nucleus sampling threshold")->check(CLI::Range(0.01, 1.0))->capture_default_str();
-  cmd->add_option("--guidance", a->guidance, "Classifier-free guidance of the structure with --image (1: plain conditional)")
+  cmd->add_option("--res", a->res, "Resolution of the maps and renders")
+      ->check(CLI::IsMember({16, 32, 64, 128, 256, 512, 1024, 2048}))
+      ->capture_default_str();
+  cmd->add_option("--top-p", a->top_p, "Nucleus sampling threshold")
+      ->check(CLI::Range(0.01, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--guidance", a->guidance,
+                  "Classifier-free guidance of the structure with --image (1: plain conditional)")
       ->check(CLI::Range(0.0, 20.0))
       ->capture_default_str();
   cmd->add_option("--param-guidance", a->param_guidance,
                   "Classifier-free guidance of the parameters with --image (doubles their cost; negative: --guidance)")
       ->check(CLI::Range(-1.0, 20.0))
       ->capture_default_str();
-  cmd->add_option("--candidates", a->candidates, "Usable graphs ranked to pick the N closest (default 2 N with --image, else N)")
+  cmd->add_option("--candidates", a->candidates,
+                  "Usable graphs ranked to pick the N closest (default 2 N with --image, else N)")
       ->check(CLI::Range(0, 100000));
-  cmd->add_option("--attempts", a->attempts, "Graphs sampled at most (default 3 x candidates)")->check(CLI::Range(0, 100000));
+  cmd->add_option("--attempts", a->attempts, "Graphs sampled at most (default 3 x candidates)")
+      ->check(CLI::Range(0, 100000));
   cmd->add_option("--batch", a->batch, "Graphs sampled together")->check(CLI::Range(1, 1024))->capture_default_str();
   cmd->add_option("-o,--out", a->out, "Output folder")->required();
   cmd->add_flag("-q,--quiet", a->quiet, "No progress line");

@@ -4,7 +4,6 @@
 
 #include <nlohmann/json.hpp>
 
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -26,8 +25,9 @@ class ProgressBar {
   bool operator()(const OptimizeProgress& p) {
     const double rate = p.elapsed_s > 0 ? p.step / p.elapsed_s : 0.0;
     const double eta = rate > 0 ? (p.steps - p.step) / rate : 0.0;
-    line_.show(fmt::format("optimize {} {}/{}  loss {:.5g}  best {:.5g}  {:.1f} steps/s  ETA {}", bar(p.steps ? double(p.step) / p.steps : 1.0),
-                           p.step, p.steps, p.loss, p.best_loss, rate, hms(eta)),
+    line_.show(fmt::format("optimize {} {}/{}  loss {:.5g}  best {:.5g}  {:.1f} steps/s  ETA {}",
+                           bar(p.steps ? double(p.step) / p.steps : 1.0), p.step, p.steps, p.loss, p.best_loss, rate,
+                           hms(eta)),
                p.step == p.steps || p.step == 1);
     return true;
   }
@@ -84,23 +84,31 @@ void run_optimize(const OptimizeArgs& a) {
   const auto files = save_material(a.out, r.graph, after, after_img);
   const at::Tensor before_img = render(Evaluator(g).evaluate(eo));
   const std::string cmp = (fs::path(a.out) / "comparison.png").string();
-  const nlohmann::ordered_json sheet_tiles =
-      write_contact_sheet(cmp, {prepare_target(target, save_res), before_img, after_img}, 3, 4,
-                          {"target", fmt::format("before ({:.4g})", r.initial_loss), fmt::format("after ({:.4g})", r.best_loss)},
-                          {a.target, a.graph, "render.png"});
+  const nlohmann::ordered_json sheet_tiles = write_contact_sheet(
+      cmp, {prepare_target(target, save_res), before_img, after_img}, 3, 4,
+      {"target", fmt::format("before ({:.4g})", r.initial_loss), fmt::format("after ({:.4g})", r.best_loss)},
+      {a.target, a.graph, "render.png"});
   const std::string curve = (fs::path(a.out) / "loss.png").string();
   write_image(curve, line_plot({{a.loss + " loss", r.losses}}, "loss per step", /*log_y=*/true));
   write_loss_csv((fs::path(a.out) / "loss.csv").string(), r.losses);
-  nlohmann::json rep = {{"graph", a.graph},         {"target", a.target},        {"loss", a.loss},
-                        {"resolution", a.res},      {"steps", r.steps},          {"initial_loss", r.initial_loss},
-                        {"best_loss", r.best_loss}, {"best_step", r.best_step},  {"early_stopped", r.early_stopped},
-                        {"seconds", r.seconds},     {"parameters", r.parameters}, {"search", r.search_log},
+  nlohmann::json rep = {{"graph", a.graph},
+                        {"target", a.target},
+                        {"loss", a.loss},
+                        {"resolution", a.res},
+                        {"steps", r.steps},
+                        {"initial_loss", r.initial_loss},
+                        {"best_loss", r.best_loss},
+                        {"best_step", r.best_step},
+                        {"early_stopped", r.early_stopped},
+                        {"seconds", r.seconds},
+                        {"parameters", r.parameters},
+                        {"search", r.search_log},
                         {"comparison", {{"file", "comparison.png"}, {"resolution", save_res}, {"tiles", sheet_tiles}}}};
   write_text_atomic((fs::path(a.out) / "report.json").string(), rep.dump(2) + "\n");
 
-  std::cout << fmt::format("optimized {} against {}: loss {:.5g} -> {:.5g} ({:.1f}x) in {} steps, {:.1f} s -> {}\n", a.graph,
-                           a.target, r.initial_loss, r.best_loss, r.best_loss > 0 ? r.initial_loss / r.best_loss : 0.0, r.steps,
-                           r.seconds, a.out);
+  std::cout << fmt::format("optimized {} against {}: loss {:.5g} -> {:.5g} ({:.1f}x) in {} steps, {:.1f} s -> {}\n",
+                           a.graph, a.target, r.initial_loss, r.best_loss,
+                           r.best_loss > 0 ? r.initial_loss / r.best_loss : 0.0, r.steps, r.seconds, a.out);
   for (const auto& s : r.search_log) std::cout << "  search " << s << "\n";
   std::cout << "  " << cmp << "\n  " << curve << "\n";
   for (const auto& f : files) std::cout << "  " << f << "\n";
@@ -122,7 +130,8 @@ void add_optimize_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--vgg-weights", o->vgg, "torchvision vgg19 state dict as safetensors (vgg loss; features for swd)");
   cmd->add_option("--lr", o->lr, "Adam learning rate in the normalised [0,1] space")->capture_default_str();
-  cmd->add_option("--search-rounds", o->search_rounds, "Discrete search rounds (seeds, tiling counts) between gradient phases")
+  cmd->add_option("--search-rounds", o->search_rounds,
+                  "Discrete search rounds (seeds, tiling counts) between gradient phases")
       ->check(CLI::Range(0, 100))
       ->capture_default_str();
   cmd->add_option("--patience", o->patience, "Early stop after this many steps without improvement (0: never)")

@@ -29,8 +29,10 @@ bool has_extension(const std::string& path, const char* ext) {
 void print_report(const SbsImportReport& r, std::ostream& os) {
   for (const auto& s : r.substitutions) os << "  substituted: " << s << "\n";
   for (const auto& n : r.notes) os << "  note: " << n << "\n";
-  if (!r.missing_node_types.empty()) os << "  missing node types: " << fmt::format("{}", fmt::join(r.missing_node_types, ", ")) << "\n";
-  if (!r.missing_params.empty()) os << "  missing parameters: " << fmt::format("{}", fmt::join(r.missing_params, ", ")) << "\n";
+  if (!r.missing_node_types.empty())
+    os << "  missing node types: " << fmt::format("{}", fmt::join(r.missing_node_types, ", ")) << "\n";
+  if (!r.missing_params.empty())
+    os << "  missing parameters: " << fmt::format("{}", fmt::join(r.missing_params, ", ")) << "\n";
 }
 
 }  // namespace
@@ -41,10 +43,10 @@ Graph load_any_graph(const std::string& path, bool lenient) {
   o.lenient = lenient;
   SbsImport imp = import_sbs(path, o);
   if (!imp.imported) {
-    throw ImportError(fmt::format("{}: strict import failed: missing node types [{}], missing parameters [{}] "
-                                  "(use --lenient to substitute fallbacks)",
-                                  path, fmt::join(imp.report.missing_node_types, ", "),
-                                  fmt::join(imp.report.missing_params, ", ")));
+    throw ImportError(
+        fmt::format("{}: strict import failed: missing node types [{}], missing parameters [{}] "
+                    "(use --lenient to substitute fallbacks)",
+                    path, fmt::join(imp.report.missing_node_types, ", "), fmt::join(imp.report.missing_params, ", ")));
   }
   if (!imp.report.substitutions.empty())
     std::cerr << fmt::format("{}: imported with {} substitutions\n", path, imp.report.substitutions.size());
@@ -57,7 +59,8 @@ void add_import_command(CLI::App& app) {
     bool lenient = false, quiet = false;
   };
   auto o = std::make_shared<Opts>();
-  auto* cmd = app.add_subcommand("import", "Import a Substance .sbs graph as matgraph JSON; exit 0 only when it imports");
+  auto* cmd =
+      app.add_subcommand("import", "Import a Substance .sbs graph as matgraph JSON; exit 0 only when it imports");
   cmd->add_option("sbs", o->in, "Substance .sbs file")->required();
   cmd->add_option("-o,--out", o->out, "Graph JSON file to write")->required();
   cmd->add_flag("--lenient", o->lenient, "Substitute documented fallbacks for unsupported nodes and report each");
@@ -74,8 +77,8 @@ void add_import_command(CLI::App& app) {
     }
     validate(imp.graph);
     imp.graph.save(o->out);
-    std::cout << fmt::format("{} -> {}: {} nodes, {} edges, {} substitutions\n", o->in, o->out, imp.graph.nodes().size(),
-                             imp.graph.edges().size(), imp.report.substitutions.size());
+    std::cout << fmt::format("{} -> {}: {} nodes, {} edges, {} substitutions\n", o->in, o->out,
+                             imp.graph.nodes().size(), imp.graph.edges().size(), imp.report.substitutions.size());
   });
 }
 
@@ -150,7 +153,8 @@ CorpusRow corpus_row(const fs::path& f, const CorpusArgs& a, CorpusSheet& sheet)
 }
 
 std::size_t count_rows(const std::vector<CorpusRow>& rows, bool CorpusRow::*flag) {
-  return static_cast<std::size_t>(std::count_if(rows.begin(), rows.end(), [flag](const CorpusRow& r) { return r.*flag; }));
+  return static_cast<std::size_t>(
+      std::count_if(rows.begin(), rows.end(), [flag](const CorpusRow& r) { return r.*flag; }));
 }
 
 void write_corpus_markdown(const CorpusArgs& a, const std::vector<CorpusRow>& rows, double seconds) {
@@ -161,10 +165,11 @@ void write_corpus_markdown(const CorpusArgs& a, const std::vector<CorpusRow>& ro
         if (m.rfind("param ", 0) != 0) ++missing_count[m];
   std::ostringstream md;
   md << "# Corpus report\n\n";
-  md << fmt::format("`matgraph corpus {} -o {} --res {}` (matgraph {}): {} files, {} parse, {} import strictly, "
-                    "{} render (strict or lenient), {:.0f} s in all.\n\n",
-                    a.dir, a.out, a.res, version(), rows.size(), count_rows(rows, &CorpusRow::parsed),
-                    count_rows(rows, &CorpusRow::strict), count_rows(rows, &CorpusRow::rendered), seconds);
+  md << fmt::format(
+      "`matgraph corpus {} -o {} --res {}` (matgraph {}): {} files, {} parse, {} import strictly, "
+      "{} render (strict or lenient), {:.0f} s in all.\n\n",
+      a.dir, a.out, a.res, version(), rows.size(), count_rows(rows, &CorpusRow::parsed),
+      count_rows(rows, &CorpusRow::strict), count_rows(rows, &CorpusRow::rendered), seconds);
   md << "![contact sheet](contact_sheet.png)\n\n";
   md << "| graph | nodes | strict import | rendered | substitutions | missing node types / parameters |\n";
   md << "| --- | --- | --- | --- | --- | --- |\n";
@@ -172,7 +177,9 @@ void write_corpus_markdown(const CorpusArgs& a, const std::vector<CorpusRow>& ro
     md << fmt::format("| {} | {} | {} | {} | {} | {} |\n", r.name, r.nodes, r.strict ? "yes" : "no",
                       r.rendered ? r.status : "no: " + r.error, r.substitutions, fmt::join(r.missing, ", "));
   std::vector<std::pair<std::string, int>> top(missing_count.begin(), missing_count.end());
-  std::sort(top.begin(), top.end(), [](const auto& x, const auto& y) { return x.second != y.second ? x.second > y.second : x.first < y.first; });
+  std::sort(top.begin(), top.end(), [](const auto& x, const auto& y) {
+    return x.second != y.second ? x.second > y.second : x.first < y.first;
+  });
   md << "\n## Missing node types, by number of graphs that need them\n\n| node type | graphs |\n| --- | --- |\n";
   for (const auto& [t, n] : top) md << fmt::format("| {} | {} |\n", t, n);
   write_text_atomic((fs::path(a.out) / "report.md").string(), md.str());
@@ -185,13 +192,18 @@ void write_corpus_json(const CorpusArgs& a, const std::vector<CorpusRow>& rows, 
   js["strict"] = count_rows(rows, &CorpusRow::strict);
   js["rendered"] = count_rows(rows, &CorpusRow::rendered);
   for (const auto& r : rows)
-    js["graphs"].push_back({{"name", r.name}, {"status", r.status}, {"nodes", r.nodes}, {"strict", r.strict},
-                            {"missing", r.missing}, {"substitutions", r.substitutions}, {"error", r.error}});
+    js["graphs"].push_back({{"name", r.name},
+                            {"status", r.status},
+                            {"nodes", r.nodes},
+                            {"strict", r.strict},
+                            {"missing", r.missing},
+                            {"substitutions", r.substitutions},
+                            {"error", r.error}});
   if (!sheet.renders.empty())
     js["contact_sheet"] = {{"file", "contact_sheet.png"},
                            {"resolution", a.res},
-                           {"tiles", write_contact_sheet((fs::path(a.out) / "contact_sheet.png").string(), sheet.renders, 8, 6,
-                                                         sheet.labels, sheet.shows)}};
+                           {"tiles", write_contact_sheet((fs::path(a.out) / "contact_sheet.png").string(),
+                                                         sheet.renders, 8, 6, sheet.labels, sheet.shows)}};
   write_text_atomic((fs::path(a.out) / "report.json").string(), js.dump(2) + "\n");
 }
 
@@ -219,9 +231,10 @@ void run_corpus(const CorpusArgs& a) {
 
 void add_corpus_command(CLI::App& app) {
   auto o = std::make_shared<CorpusArgs>();
-  auto* cmd = app.add_subcommand(
-      "corpus", "Import (strict, then lenient) and render every .sbs in DIR; write report.md, report.json, "
-                "contact_sheet.png and renders/ into REPORT_DIR");
+  auto* cmd =
+      app.add_subcommand("corpus",
+                         "Import (strict, then lenient) and render every .sbs in DIR; write report.md, report.json, "
+                         "contact_sheet.png and renders/ into REPORT_DIR");
   cmd->add_option("dir", o->dir, "Folder of .sbs files")->required()->check(CLI::ExistingDirectory);
   cmd->add_option("-o,--out", o->out, "Report folder (created if needed)")->required();
   cmd->add_option("--res", o->res, "Render resolution")->capture_default_str();

@@ -26,7 +26,8 @@ std::string hms(double s) {
 
 std::string bar(double f, int width) {
   const int filled = static_cast<int>(width * std::clamp(f, 0.0, 1.0));
-  return "[" + std::string(static_cast<std::size_t>(filled), '#') + std::string(static_cast<std::size_t>(width - filled), '-') + "]";
+  return "[" + std::string(static_cast<std::size_t>(filled), '#') +
+         std::string(static_cast<std::size_t>(width - filled), '-') + "]";
 }
 
 ProgressLine::ProgressLine(bool quiet) : quiet_(quiet), tty_(isatty(fileno(stderr)) != 0) {}

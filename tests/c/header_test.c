@@ -44,18 +44,37 @@ struct mg_api_table {
                         float*, size_t, size_t*, mg_optimize_result*);
 };
 
-static const struct mg_api_table api = {
-    mg_last_error,      mg_status_string,    mg_version,         mg_set_num_threads,  mg_num_threads,
-    mg_node_types_json, mg_graph_load,       mg_graph_from_json, mg_graph_save,       mg_graph_to_json,
-    mg_graph_validate,  mg_graph_node_count, mg_graph_set_param, mg_graph_get_param,  mg_graph_free,
-    mg_eval_default_params, mg_graph_evaluate, mg_maps_resolution, mg_maps_get, mg_maps_free,
-    mg_render_default_params, mg_maps_render, mg_write_image, mg_optimize_default_params, mg_optimize};
+static const struct mg_api_table api = {mg_last_error,
+                                        mg_status_string,
+                                        mg_version,
+                                        mg_set_num_threads,
+                                        mg_num_threads,
+                                        mg_node_types_json,
+                                        mg_graph_load,
+                                        mg_graph_from_json,
+                                        mg_graph_save,
+                                        mg_graph_to_json,
+                                        mg_graph_validate,
+                                        mg_graph_node_count,
+                                        mg_graph_set_param,
+                                        mg_graph_get_param,
+                                        mg_graph_free,
+                                        mg_eval_default_params,
+                                        mg_graph_evaluate,
+                                        mg_maps_resolution,
+                                        mg_maps_get,
+                                        mg_maps_free,
+                                        mg_render_default_params,
+                                        mg_maps_render,
+                                        mg_write_image,
+                                        mg_optimize_default_params,
+                                        mg_optimize};
 
 int main(void) {
   /* The enum and its values. */
-  static const mg_status all[] = {MG_OK,           MG_ERR_INVALID_ARGUMENT, MG_ERR_PARSE,
-                                  MG_ERR_VALIDATION, MG_ERR_IO,             MG_ERR_EVAL,
-                                  MG_ERR_BUFFER_TOO_SMALL, MG_ERR_NOT_FOUND, MG_ERR_MODEL, MG_ERR_INTERNAL};
+  static const mg_status all[] = {
+      MG_OK,       MG_ERR_INVALID_ARGUMENT, MG_ERR_PARSE,     MG_ERR_VALIDATION, MG_ERR_IO,
+      MG_ERR_EVAL, MG_ERR_BUFFER_TOO_SMALL, MG_ERR_NOT_FOUND, MG_ERR_MODEL,      MG_ERR_INTERNAL};
   /* The option structs and every field. */
   mg_eval_params ep = api.eval_default_params();
   mg_render_params rp = api.render_default_params();
@@ -90,7 +109,7 @@ int main(void) {
   api.maps_free(maps);
   if (api.version() == NULL || api.last_error() == NULL) ++failures;
 
-  printf("matgraph.h %d.%d.%d, library %s: %s\n", MG_VERSION_MAJOR, MG_VERSION_MINOR, MG_VERSION_PATCH,
-         api.version(), failures ? "FAILED" : "ok");
+  printf("matgraph.h %d.%d.%d, library %s: %s\n", MG_VERSION_MAJOR, MG_VERSION_MINOR, MG_VERSION_PATCH, api.version(),
+         failures ? "FAILED" : "ok");
   return failures ? 1 : 0;
 }

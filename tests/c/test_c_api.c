@@ -19,29 +19,28 @@
 static int g_checks = 0;
 static int g_failures = 0;
 
-#define CHECK(cond)                                                                  \
-  do {                                                                               \
-    ++g_checks;                                                                      \
-    if (!(cond)) {                                                                   \
-      ++g_failures;                                                                  \
-      fprintf(stderr, "%s:%d: check failed: %s\n", __FILE__, __LINE__, #cond);       \
-    }                                                                                \
+#define CHECK(cond)                                                            \
+  do {                                                                         \
+    ++g_checks;                                                                \
+    if (!(cond)) {                                                             \
+      ++g_failures;                                                            \
+      fprintf(stderr, "%s:%d: check failed: %s\n", __FILE__, __LINE__, #cond); \
+    }                                                                          \
   } while (0)
 
 /* Checks that a call returns the expected status; on an error status, also that a message is set. */
-#define EXPECT_STATUS(call, expected)                                                              \
-  do {                                                                                             \
-    mg_status got_ = (call);                                                                       \
-    ++g_checks;                                                                                    \
-    if (got_ != (expected)) {                                                                      \
-      ++g_failures;                                                                                \
-      fprintf(stderr, "%s:%d: %s returned %d (%s), expected %d (%s); last error: %s\n", __FILE__, \
-              __LINE__, #call, (int)got_, mg_status_string(got_), (int)(expected),                 \
-              mg_status_string(expected), mg_last_error());                                        \
-    } else if (got_ != MG_OK && mg_last_error()[0] == '\0') {                                      \
-      ++g_failures;                                                                                \
-      fprintf(stderr, "%s:%d: %s failed without a message\n", __FILE__, __LINE__, #call);          \
-    }                                                                                              \
+#define EXPECT_STATUS(call, expected)                                                                              \
+  do {                                                                                                             \
+    mg_status got_ = (call);                                                                                       \
+    ++g_checks;                                                                                                    \
+    if (got_ != (expected)) {                                                                                      \
+      ++g_failures;                                                                                                \
+      fprintf(stderr, "%s:%d: %s returned %d (%s), expected %d (%s); last error: %s\n", __FILE__, __LINE__, #call, \
+              (int)got_, mg_status_string(got_), (int)(expected), mg_status_string(expected), mg_last_error());    \
+    } else if (got_ != MG_OK && mg_last_error()[0] == '\0') {                                                      \
+      ++g_failures;                                                                                                \
+      fprintf(stderr, "%s:%d: %s failed without a message\n", __FILE__, __LINE__, #call);                          \
+    }                                                                                                              \
   } while (0)
 
 #define RES 64
@@ -69,8 +68,7 @@ static char g_tmp_prefix[512];
 static void make_tmp_prefix(void) {
   const char* dir = getenv("TMPDIR");
   if (!dir || !*dir) dir = "/tmp";
-  sprintf(g_tmp_prefix, "%.400s/matgraph_test_c_api_%lu_%lu", dir, (unsigned long)time(NULL),
-          (unsigned long)clock());
+  sprintf(g_tmp_prefix, "%.400s/matgraph_test_c_api_%lu_%lu", dir, (unsigned long)time(NULL), (unsigned long)clock());
 }
 
 static void tmp_path(char* out, const char* suffix) { sprintf(out, "%s%s", g_tmp_prefix, suffix); }
@@ -639,8 +637,7 @@ static void test_layout(void) {
     /* Channels interleaved per pixel: r g b r g b ... */
     EXPECT_STATUS(mg_maps_get(m, "basecolor", v, RGB_COUNT, &needed, &channels), MG_OK);
     ok = 1;
-    for (i = 0; i < RGB_COUNT; i += 3)
-      ok = ok && near(v[i], 0.2f) && near(v[i + 1], 0.4f) && near(v[i + 2], 0.6f);
+    for (i = 0; i < RGB_COUNT; i += 3) ok = ok && near(v[i], 0.2f) && near(v[i + 1], 0.4f) && near(v[i + 2], 0.6f);
     CHECK(ok);
     /* A ramp from top (0) to bottom (1): constant along each row, increasing down the rows. */
     EXPECT_STATUS(mg_maps_get(m, "roughness", v, RGB_COUNT, &needed, &channels), MG_OK);

@@ -4,9 +4,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
 #include <atomic>
 #include <filesystem>
-#include <unistd.h>
 
 namespace mgtest {
 
@@ -30,7 +30,8 @@ HarnessHook::HarnessHook(HarnessFn fn) { hooks().push_back(fn); }
 void harness_params(const NodeType& t, Node& n) {
   for (HarnessFn fn : hooks())
     if (fn(t, n)) return;
-  if (t.name == "gradient_linear_1") n.params["Tiling"] = ParamValue::integer(2);  // a single ramp has its jump at the border
+  if (t.name == "gradient_linear_1")
+    n.params["Tiling"] = ParamValue::integer(2);  // a single ramp has its jump at the border
   if (t.name == "transformation") {
     n.params["tiling"] = ParamValue::choice(0);  // show the matte colour
     n.params["matrix22"] = ParamValue::vec({1.3, 0.2, -0.1, 1.2});
@@ -78,7 +79,9 @@ void harness_params(const NodeType& t, Node& n) {
     // A rectangle inside the tile (edges between pixel centres), so that maskrectangle matters.
     if (t.find_param("maskrectangle")) n.params["maskrectangle"] = ParamValue::vec({0.2, 0.8, 0.15, 0.85});
   }
-  if (t.name == "gradient") n.params["gradientrgba"] = ParamValue::array({0.1, 0.2, 0.1, 0.0, 1.0, 0.6, 0.9, 0.5, 0.3, 0.8, 0.95, 0.3, 0.6, 0.9, 1.0});
+  if (t.name == "gradient")
+    n.params["gradientrgba"] =
+        ParamValue::array({0.1, 0.2, 0.1, 0.0, 1.0, 0.6, 0.9, 0.5, 0.3, 0.8, 0.95, 0.3, 0.6, 0.9, 1.0});
   if (t.name == "uniform") n.params["outputcolor"] = ParamValue::vec({0.3, 0.5, 0.7, 0.9});
   if (t.name == "blur") n.params["intensity"] = ParamValue::real(6.0);
   if (t.name == "warp") n.params["intensity"] = ParamValue::real(2.0);
@@ -134,7 +137,8 @@ Graph harness(const std::string& type) {
     g.connect("x", t.outputs[0].name, "out", "input");
     // Further outputs feed the map outputs still free (colour: normal, basecolor; grey: metallic,
     // roughness), so that parameters acting on them only are checked too.
-    std::vector<std::string> free_color = {"output_normal", "output_basecolor"}, free_gray = {"output_metallic", "output_roughness"};
+    std::vector<std::string> free_color = {"output_normal", "output_basecolor"},
+                             free_gray = {"output_metallic", "output_roughness"};
     for (std::size_t k = 1; k < t.outputs.size(); ++k) {
       auto& pool = kinds[g.index_of("x")][k] == ChannelKind::Color ? free_color : free_gray;
       pool.erase(std::remove(pool.begin(), pool.end(), first), pool.end());
@@ -198,7 +202,8 @@ at::Tensor weighted_sum(const Maps& m) {
   for (const auto& u : Maps::usages()) {
     at::Tensor t = m.get(u);
     if (!t.defined()) continue;
-    at::Tensor w = at::sin(at::arange(t.numel(), at::kDouble).view(t.sizes()) * (0.37 + 0.11 * static_cast<double>(++k)));
+    at::Tensor w =
+        at::sin(at::arange(t.numel(), at::kDouble).view(t.sizes()) * (0.37 + 0.11 * static_cast<double>(++k)));
     total = total + (t.to(at::kDouble) * w).sum();
   }
   return total;

@@ -43,13 +43,16 @@ struct Rig {
   matgraph::Graph g;
   int res;
   matgraph::Node& add(const std::string& id, const std::string& type) { return g.add_node(id, type); }
-  void link(const std::string& from, const std::string& to, const std::string& slot, const std::string& out = "output") {
+  void link(const std::string& from, const std::string& to, const std::string& slot,
+            const std::string& out = "output") {
     g.connect(from, out, to, slot);
   }
   void connect(const std::string& from, const std::string& to, const std::string& slot) { link(from, to, slot); }
   /// Every node output, keyed "node:slot", at `r` px (default: the rig's resolution).
   std::map<std::string, at::Tensor> all(int r = 0);
-  at::Tensor run(const std::string& id, const std::string& slot = "output", int r = 0) { return all(r).at(id + ":" + slot); }
+  at::Tensor run(const std::string& id, const std::string& slot = "output", int r = 0) {
+    return all(r).at(id + ":" + slot);
+  }
   at::Tensor run(const std::string& id, int r) { return all(r).at(id + ":output"); }
 };
 

@@ -39,7 +39,8 @@ TEST_CASE("hashes and mixers keep the values datasets and seeds were made with",
 
   // NodeContext::seed: mix64 of (node seed, graph seed), 31 bits.
   auto node_seed = [](std::int64_t r, std::int64_t off) {
-    const std::uint64_t z = mix64(static_cast<std::uint64_t>(r) * kGoldenGamma + static_cast<std::uint64_t>(off) * kMixMul1 + kMixMul2);
+    const std::uint64_t z =
+        mix64(static_cast<std::uint64_t>(r) * kGoldenGamma + static_cast<std::uint64_t>(off) * kMixMul1 + kMixMul2);
     return static_cast<std::int64_t>(z & 0x7FFFFFFFull);
   };
   CHECK(node_seed(0, 0) == 666012609);
@@ -87,7 +88,7 @@ TEST_CASE("Adam matches hand-computed steps (moments, bias correction, weight de
   const auto dbl = at::TensorOptions().dtype(at::kDouble);
   at::Tensor w = at::tensor({0.5, -1.0, 2.0, 0.25}, dbl).view({2, 2}).requires_grad_(true);  // a matrix: decayed
   at::Tensor b = at::tensor({0.3, -0.7}, dbl).requires_grad_(true);                          // a vector: not decayed
-  at::Tensor nograd = at::tensor({1.0}, dbl).requires_grad_(true);                            // no gradient: untouched
+  at::Tensor nograd = at::tensor({1.0}, dbl).requires_grad_(true);                           // no gradient: untouched
   Adam adam({w, b, nograd}, {0.9, 0.99, 1e-8, false});
   const std::vector<double> scale = {1.0, 0.5};
   std::vector<HandAdam> hw(4, HandAdam{0.9, 0.99, 1e-8}), hb(2, HandAdam{0.9, 0.99, 1e-8});

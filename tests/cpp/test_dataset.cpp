@@ -1,6 +1,6 @@
 #include <ATen/ATen.h>
-#include <catch2/catch.hpp>
 #include <fmt/format.h>
+#include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -127,7 +127,8 @@ std::map<std::string, std::string> part_files(const fs::path& dir) {
 
 }  // namespace
 
-TEST_CASE("clean-up keeps the PBR outputs, prunes back to front and bypasses levels in the normal branch", "[dataset][cleanup]") {
+TEST_CASE("clean-up keeps the PBR outputs, prunes back to front and bypasses levels in the normal branch",
+          "[dataset][cleanup]") {
   Graph g = cleanup_graph();
   CleanupStats st = clean_graph(g);
   CHECK(st.dropped_outputs == 1);  // output_height
@@ -212,7 +213,8 @@ TEST_CASE("switch splitting gives one graph per branch combination", "[dataset][
   // A switch inside a branch another switch drops makes no difference: its graphs are kept once.
   Graph nested = switch_graph();
   nested.add_node("inner", "switch");
-  nested.add_node("green", "gradient").params["gradientrgba"] = ParamValue::array({0, 0, 0.2, 0, 1, 1, 0.2, 0.9, 0.1, 1});
+  nested.add_node("green", "gradient").params["gradientrgba"] =
+      ParamValue::array({0, 0, 0.2, 0, 1, 1, 0.2, 0.9, 0.1, 1});
   nested.connect("noise", "output", "green", "input1");
   for (Edge& e : nested.edges())
     if (e.from_node == "blue" && e.to_node == "sw") e.from_node = "inner";
@@ -406,7 +408,8 @@ TEST_CASE("a dataset build: counts, de-duplication, topology split, readable sam
   CHECK(c.steps.at("variations rendered") == 5 * 4);
   CHECK(c.samples == c.steps.at("kept"));
   CHECK(c.samples == c.train + c.val);
-  CHECK(c.samples + c.steps.at("dropped duplicates") + c.steps.at("dropped degenerate") + c.steps.at("dropped non-finite") ==
+  CHECK(c.samples + c.steps.at("dropped duplicates") + c.steps.at("dropped degenerate") +
+            c.steps.at("dropped non-finite") ==
         c.steps.at("variations rendered"));
   CHECK(c.val > 0);
   CHECK(c.train > 0);
@@ -502,7 +505,8 @@ TEST_CASE("an interrupted build resumes to the identical result, and shards merg
   CHECK(part_files(cut) == part_files(full));
 
   // Shards 0/2 and 1/2 built apart, then merged: the same parts and counts.
-  const fs::path s0 = mgtest::temp_path("_ds_s0"), s1 = mgtest::temp_path("_ds_s1"), merged = mgtest::temp_path("_ds_merged");
+  const fs::path s0 = mgtest::temp_path("_ds_s0"), s1 = mgtest::temp_path("_ds_s1"),
+                 merged = mgtest::temp_path("_ds_merged");
   for (const auto& p : {s0, s1, merged}) fs::remove_all(p);
   DatasetOptions a = small_options(s0.string()), b = small_options(s1.string());
   a.shard_index = 0;

@@ -29,7 +29,7 @@ TEST_CASE("the texture descriptor: fixed length, deterministic, shapes checked",
   CHECK(d.scalar_type() == at::kFloat);
   CHECK(at::isfinite(d).all().item<bool>());
   CHECK(at::equal(d, make_encoder("texture")->encode(img)));  // a second encoder is the same function
-  CHECK(at::allclose(enc->encode(img.squeeze(0)), d));       // C x H x W accepted
+  CHECK(at::allclose(enc->encode(img.squeeze(0)), d));        // C x H x W accepted
   // A batch gives each image's own vector; RGBA and other sizes are accepted.
   at::Tensor both = at::cat({img, render_of("wood")}, 0);
   at::Tensor db = enc->encode(both);
@@ -41,7 +41,8 @@ TEST_CASE("the texture descriptor: fixed length, deterministic, shapes checked",
   CHECK_THROWS_AS(make_encoder("clip"), ModelError);
 }
 
-TEST_CASE("the texture descriptor ignores translation and is robust to lighting, yet tells materials apart", "[encode]") {
+TEST_CASE("the texture descriptor ignores translation and is robust to lighting, yet tells materials apart",
+          "[encode]") {
   auto enc = make_encoder();
   std::vector<at::Tensor> imgs;
   for (const auto& n : mgtest::example_names()) imgs.push_back(render_of(n));

@@ -1,5 +1,5 @@
-#include <catch2/catch.hpp>
 #include <fmt/format.h>
+#include <catch2/catch.hpp>
 
 #include "support.hpp"
 
@@ -197,47 +197,48 @@ TEST_CASE("every node evaluates a batch of parameter sets as it evaluates each a
   // Twice per node: with the harness values, and with every integer at 3 (odd counts take other
   // code paths in pattern generators).
   for (int variant = 0; variant < 2; ++variant)
-  for (const NodeType* t : Registry::global().types()) {
-    INFO("node type " << t->name << (variant ? " with integers at 3" : ""));
-    Graph g = mgtest::harness(t->name);
-    if (variant == 1) {
-      bool any = false;
-      for (Node& n : g.nodes()) {
-        if (n.type != t->name) continue;
-        for (const ParamDef& d : t->params)
-          if (d.type == ParamType::Int && d.name != "randomseed" && d.min <= 3 && d.max >= 3) {
-            n.params[d.name] = ParamValue{ParamType::Int, std::vector<double>(static_cast<std::size_t>(d.width), 3.0)};
-            any = true;
-          }
+    for (const NodeType* t : Registry::global().types()) {
+      INFO("node type " << t->name << (variant ? " with integers at 3" : ""));
+      Graph g = mgtest::harness(t->name);
+      if (variant == 1) {
+        bool any = false;
+        for (Node& n : g.nodes()) {
+          if (n.type != t->name) continue;
+          for (const ParamDef& d : t->params)
+            if (d.type == ParamType::Int && d.name != "randomseed" && d.min <= 3 && d.max >= 3) {
+              n.params[d.name] =
+                  ParamValue{ParamType::Int, std::vector<double>(static_cast<std::size_t>(d.width), 3.0)};
+              any = true;
+            }
+        }
+        if (!any) continue;
       }
-      if (!any) continue;
-    }
-    ParameterSet base = parameters_of(g, true);
-    // Row 0 keeps the harness values; row 1 moves every continuous parameter a tenth of its range
-    // towards the middle, so kernels must broadcast (B, n) parameters against (1, ...) grids.
-    ParameterSet batch;
-    for (const auto& [k, v] : base.values) {
-      const auto slash = k.find('/');
-      const Node* n = g.find(k.substr(0, slash));
-      const ParamDef* d = Registry::global().at(n->type).find_param(k.substr(slash + 1));
-      at::Tensor lo = at::full_like(v, d->min), hi = at::full_like(v, d->max);
-      at::Tensor moved = v + 0.1 * ((lo + hi) * 0.5 - v).clamp(-0.5 * (d->max - d->min), 0.5 * (d->max - d->min));
-      batch.values[k] = at::cat({v, moved}, 0);
-    }
-    Evaluator ev(g);
-    Maps together = ev.evaluate(at_res(32), batch);
-    for (std::int64_t b = 0; b < 2; ++b) {
-      ParameterSet one;
-      for (const auto& [k, v] : batch.values) one.values[k] = v.narrow(0, b, 1);
-      Maps single = ev.evaluate(at_res(32), one);
-      for (const auto& u : Maps::usages()) {
-        at::Tensor a = together.get(u);
-        if (!a.defined()) continue;
-        INFO("map " << u << " row " << b);
-        CHECK((a.narrow(0, b, 1) - single.get(u)).abs().max().item<double>() < 1e-4);
+      ParameterSet base = parameters_of(g, true);
+      // Row 0 keeps the harness values; row 1 moves every continuous parameter a tenth of its range
+      // towards the middle, so kernels must broadcast (B, n) parameters against (1, ...) grids.
+      ParameterSet batch;
+      for (const auto& [k, v] : base.values) {
+        const auto slash = k.find('/');
+        const Node* n = g.find(k.substr(0, slash));
+        const ParamDef* d = Registry::global().at(n->type).find_param(k.substr(slash + 1));
+        at::Tensor lo = at::full_like(v, d->min), hi = at::full_like(v, d->max);
+        at::Tensor moved = v + 0.1 * ((lo + hi) * 0.5 - v).clamp(-0.5 * (d->max - d->min), 0.5 * (d->max - d->min));
+        batch.values[k] = at::cat({v, moved}, 0);
+      }
+      Evaluator ev(g);
+      Maps together = ev.evaluate(at_res(32), batch);
+      for (std::int64_t b = 0; b < 2; ++b) {
+        ParameterSet one;
+        for (const auto& [k, v] : batch.values) one.values[k] = v.narrow(0, b, 1);
+        Maps single = ev.evaluate(at_res(32), one);
+        for (const auto& u : Maps::usages()) {
+          at::Tensor a = together.get(u);
+          if (!a.defined()) continue;
+          INFO("map " << u << " row " << b);
+          CHECK((a.narrow(0, b, 1) - single.get(u)).abs().max().item<double>() < 1e-4);
+        }
       }
     }
-  }
 }
 
 TEST_CASE("every node gives finite maps of the right shape at the ends of its parameter ranges", "[eval][ranges]") {
@@ -257,7 +258,9 @@ TEST_CASE("every node gives finite maps of the right shape at the ends of its pa
         INFO("node type " << t->name << " parameter " << d.name << (end ? " at max" : " at min"));
         Graph h = g;
         const double v = end ? d.max : d.min;
-        h.set_param(id, d.name, d.type == ParamType::Int ? ParamValue{ParamType::Int, std::vector<double>(d.width, v)} : ParamValue::real(v));
+        h.set_param(id, d.name,
+                    d.type == ParamType::Int ? ParamValue{ParamType::Int, std::vector<double>(d.width, v)}
+                                             : ParamValue::real(v));
         Maps m = Evaluator(h).evaluate(o);
         for (const auto& u : Maps::usages()) {
           at::Tensor a = m.get(u);

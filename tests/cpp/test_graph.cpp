@@ -82,17 +82,23 @@ TEST_CASE("parse errors are clear", "[graph]") {
   CHECK_THAT(msg("{"), Catch::Contains("malformed JSON"));
   CHECK_THAT(msg("[]"), Catch::Contains("JSON object"));
   CHECK_THAT(msg(R"({"format":"other","version":1,"nodes":[]})"), Catch::Contains("not a matgraph graph"));
-  CHECK_THAT(msg(R"({"format":"matgraph.graph","version":99,"nodes":[]})"), Catch::Contains("version 99 is not supported"));
+  CHECK_THAT(msg(R"({"format":"matgraph.graph","version":99,"nodes":[]})"),
+             Catch::Contains("version 99 is not supported"));
   CHECK_THAT(msg(R"({"format":"matgraph.graph","version":1})"), Catch::Contains("missing \"nodes\""));
   CHECK_THAT(msg(std::string(100000, '[')), Catch::Contains("nested deeper"));
-  CHECK_THAT(msg(R"({"format":"matgraph.graph","version":1,"nodes":[{"id":"a","type":"blend","params":{"opacitymult":"x"}}]})"),
-             Catch::Contains("node 'a' parameter 'opacitymult': expected a number"));
-  CHECK_THAT(msg(R"({"format":"matgraph.graph","version":1,"nodes":[{"id":"a","type":"blend","params":{"blendingmode":"nope"}}]})"),
-             Catch::Contains("'nope' is not one of"));
-  CHECK_THAT(msg(R"({"format":"matgraph.graph","version":1,"nodes":[{"id":"a","type":"blend"},{"id":"a","type":"blend"}]})"),
-             Catch::Contains("duplicate node id"));
-  CHECK_THAT(msg(R"({"format":"matgraph.graph","version":1,"nodes":[{"id":"a b","type":"blend"}]})"), Catch::Contains("invalid node id"));
-  CHECK_THAT(msg(R"({"format":"matgraph.graph","version":1,"nodes":[],"edges":[{"from":":x","to":"b:c"}]})"), Catch::Contains("endpoint"));
+  CHECK_THAT(
+      msg(R"({"format":"matgraph.graph","version":1,"nodes":[{"id":"a","type":"blend","params":{"opacitymult":"x"}}]})"),
+      Catch::Contains("node 'a' parameter 'opacitymult': expected a number"));
+  CHECK_THAT(
+      msg(R"({"format":"matgraph.graph","version":1,"nodes":[{"id":"a","type":"blend","params":{"blendingmode":"nope"}}]})"),
+      Catch::Contains("'nope' is not one of"));
+  CHECK_THAT(
+      msg(R"({"format":"matgraph.graph","version":1,"nodes":[{"id":"a","type":"blend"},{"id":"a","type":"blend"}]})"),
+      Catch::Contains("duplicate node id"));
+  CHECK_THAT(msg(R"({"format":"matgraph.graph","version":1,"nodes":[{"id":"a b","type":"blend"}]})"),
+             Catch::Contains("invalid node id"));
+  CHECK_THAT(msg(R"({"format":"matgraph.graph","version":1,"nodes":[],"edges":[{"from":":x","to":"b:c"}]})"),
+             Catch::Contains("endpoint"));
 }
 
 TEST_CASE("validation names the node and parameter of every problem", "[graph]") {

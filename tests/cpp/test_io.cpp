@@ -91,8 +91,8 @@ TEST_CASE("save_material refuses a render that is not the maps' colour image", "
   Maps m = evaluate(mgtest::example("marble"), o);
   const at::Tensor img = render(m);
   const std::string dir = mgtest::temp_path("-refused");
-  CHECK_THROWS_WITH(save_material(dir, m, img[0][0].unsqueeze(0)), Catch::Contains("render must be"));  // 1 channel
-  CHECK_THROWS_WITH(save_material(dir, m, resize_image(img, 16)), Catch::Contains("render must be"));    // other size
+  CHECK_THROWS_WITH(save_material(dir, m, img[0][0].unsqueeze(0)), Catch::Contains("render must be"));    // 1 channel
+  CHECK_THROWS_WITH(save_material(dir, m, resize_image(img, 16)), Catch::Contains("render must be"));     // other size
   CHECK_THROWS_WITH(save_material(dir, m, img.repeat({2, 1, 1, 1})), Catch::Contains("render must be"));  // other batch
   CHECK_THROWS_WITH(save_material(dir, m, img, "png", PixelFormat::Auto, 1), Catch::Contains("batch item 1"));
 }
@@ -202,9 +202,11 @@ TEST_CASE("malformed safetensors files are ParseErrors naming the problem", "[io
   expect(with_header(R"({"a":{"dtype":"F32","shape":[2],"data_offsets":[0,8]}})", "1234"), "outside");
   expect(with_header(R"({"a":{"dtype":"F32","shape":[3],"data_offsets":[0,8]}})", "12345678"), "bytes for 3");
   expect(with_header(R"({"a":{"dtype":"Q4","shape":[2],"data_offsets":[0,8]}})", "12345678"), "unsupported dtype");
-  expect(with_header(R"({"a":{"dtype":"F32","shape":[2],"data_offsets":[0,8]},"b":{"dtype":"F32","shape":[1],"data_offsets":[4,8]}})",
-                     "12345678"),
-         "overlap");
+  expect(
+      with_header(
+          R"({"a":{"dtype":"F32","shape":[2],"data_offsets":[0,8]},"b":{"dtype":"F32","shape":[1],"data_offsets":[4,8]}})",
+          "12345678"),
+      "overlap");
   expect(with_header(R"({"a":{"dtype":"F32","shape":[-2],"data_offsets":[0,8]}})", "12345678"), "non-negative");
   std::remove(path.c_str());
   CHECK_THROWS_AS(read_safetensors(tmp("safetensors")), IoError);

@@ -93,7 +93,8 @@ TEST_CASE("the default loss sees colour, brightness and scale changes", "[losses
   auto lt = loss->against(wood);
   const double darker = lt->distance(wood * 0.7).item<double>();
   const double bluer = lt->distance(wood * at::tensor({0.8f, 0.9f, 1.2f}).view({1, 3, 1, 1})).item<double>();
-  const double coarser = lt->distance(at::upsample_bilinear2d(wood.narrow(2, 0, 32).narrow(3, 0, 32), {64, 64}, false)).item<double>();
+  const double coarser =
+      lt->distance(at::upsample_bilinear2d(wood.narrow(2, 0, 32).narrow(3, 0, 32), {64, 64}, false)).item<double>();
   for (double d : {darker, bluer, coarser}) CHECK(d > 0.02);
   CHECK(lt->distance(wood * 0.9).item<double>() < darker);  // more change, more loss
 }
@@ -109,7 +110,8 @@ TEST_CASE("VGG-19 loads a torchvision-layout state dict of any width", "[losses]
   CHECK(f[4].sizes() == at::IntArrayRef({2, 12, 2, 2}));
   // The first convolution is torchvision's features.0 applied to ImageNet-normalised input.
   at::Tensor x = at::rand({1, 3, 16, 16});
-  at::Tensor n = (x - at::tensor({0.485f, 0.456f, 0.406f}).view({1, 3, 1, 1})) / at::tensor({0.229f, 0.224f, 0.225f}).view({1, 3, 1, 1});
+  at::Tensor n = (x - at::tensor({0.485f, 0.456f, 0.406f}).view({1, 3, 1, 1})) /
+                 at::tensor({0.229f, 0.224f, 0.225f}).view({1, 3, 1, 1});
   at::Tensor c1 = at::relu(at::conv2d(n, w["features.0.weight"], w["features.0.bias"], 1, 1));
   at::Tensor c2 = at::relu(at::conv2d(c1, w["features.2.weight"], w["features.2.bias"], 1, 1));
   CHECK(at::allclose(net.features(x)[0], at::avg_pool2d(c2, {2, 2}), 1e-4, 1e-5));
@@ -168,12 +170,13 @@ TEST_CASE("losses reject unknown names and unusable images", "[losses]") {
 }
 
 TEST_CASE("Lab conversion and thumbnails match reference values", "[losses]") {
-  at::Tensor px = at::tensor({1.0f, 1.0f, 1.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f}).view({3, 3}).t().reshape({1, 3, 1, 3});
+  at::Tensor px =
+      at::tensor({1.0f, 1.0f, 1.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f}).view({3, 3}).t().reshape({1, 3, 1, 3});
   at::Tensor lab = srgb_to_lab(px);
   CHECK(lab[0][0][0][0].item<double>() == Approx(100.0).margin(0.05));  // white
   CHECK(lab[0][1][0][0].item<double>() == Approx(0.0).margin(0.05));
-  CHECK(lab[0][0][0][1].item<double>() == Approx(0.0).margin(0.05));    // black
-  CHECK(lab[0][0][0][2].item<double>() == Approx(53.24).margin(0.1));   // sRGB red: L 53.24, a 80.09, b 67.20
+  CHECK(lab[0][0][0][1].item<double>() == Approx(0.0).margin(0.05));   // black
+  CHECK(lab[0][0][0][2].item<double>() == Approx(53.24).margin(0.1));  // sRGB red: L 53.24, a 80.09, b 67.20
   CHECK(lab[0][1][0][2].item<double>() == Approx(80.09).margin(0.2));
   CHECK(lab[0][2][0][2].item<double>() == Approx(67.20).margin(0.2));
   at::Tensor img = at::rand({2, 3, 64, 48});

@@ -2,8 +2,8 @@
 // determinism, prefixes, generation).
 #include <catch2/catch.hpp>
 
-#include <filesystem>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -65,12 +65,14 @@ TEST_CASE("incremental decoding gives the teacher-forced logits", "[models]") {
     // Nodes.
     const auto T = static_cast<std::int64_t>(s.nodes.types.size());
     at::Tensor types = at::tensor(std::vector<std::int64_t>(s.nodes.types.begin(), s.nodes.types.end())).unsqueeze(0);
-    at::Tensor depths = at::tensor(std::vector<std::int64_t>(s.nodes.depths.begin(), s.nodes.depths.end())).unsqueeze(0);
+    at::Tensor depths =
+        at::tensor(std::vector<std::int64_t>(s.nodes.depths.begin(), s.nodes.depths.end())).unsqueeze(0);
     at::Tensor pos = at::arange(T, at::kLong).unsqueeze(0);
     auto [tl, dl] = m.forward_nodes(types, depths, pos, cond, {});
     DecodeState st = m.begin_nodes(cond, 1, T);
     for (std::int64_t t = 0; t + 1 < T; ++t) {
-      at::Tensor h = m.step_nodes(st, {{s.nodes.types[static_cast<std::size_t>(t)]}, {s.nodes.depths[static_cast<std::size_t>(t)]}});
+      at::Tensor h = m.step_nodes(
+          st, {{s.nodes.types[static_cast<std::size_t>(t)]}, {s.nodes.depths[static_cast<std::size_t>(t)]}});
       CHECK(max_diff(m.node_depth_logits(h)[0], dl[0][t]) < 1e-4);
       CHECK(max_diff(m.node_type_logits(h, {s.nodes.depths[static_cast<std::size_t>(t + 1)]})[0], tl[0][t]) < 1e-4);
     }
@@ -90,7 +92,8 @@ TEST_CASE("incremental decoding gives the teacher-forced logits", "[models]") {
     for (std::int64_t t = 0; t < P; ++t) {
       const auto tt = static_cast<std::size_t>(t);
       const int node = p.node_index[tt];
-      keys[tt] = p.param_ids[tt] >= 0 ? m.param_key(s.nodes.types[static_cast<std::size_t>(node) + 1], p.param_ids[tt]) : 0;
+      keys[tt] =
+          p.param_ids[tt] >= 0 ? m.param_key(s.nodes.types[static_cast<std::size_t>(node) + 1], p.param_ids[tt]) : 0;
       ps[0][t][0] = p.tokens[tt];
       ps[0][t][1] = t;
       ps[0][t][2] = keys[tt];
@@ -102,7 +105,8 @@ TEST_CASE("incremental decoding gives the teacher-forced logits", "[models]") {
     DecodeState sp = m.begin_params(cond, 1, g.nodes, g.node_mask, g.adjacency, P);
     for (std::int64_t t = 0; t + 1 < P; ++t) {
       const auto n = static_cast<std::size_t>(t + 1);
-      at::Tensor l = m.step_params(sp, {{p.tokens[n - 1]}, {keys[n]}, {p.vector_index[n]}, {p.array_index[n]}, {p.node_index[n] + 1}});
+      at::Tensor l = m.step_params(
+          sp, {{p.tokens[n - 1]}, {keys[n]}, {p.vector_index[n]}, {p.array_index[n]}, {p.node_index[n] + 1}});
       CHECK(max_diff(l[0], pl[0][t]) < 1e-4);
     }
   }

@@ -12,9 +12,7 @@ using mgtest::noise;
 using mgtest::Rig;
 using mgtest::seal;
 
-namespace {
-
-}  // namespace
+namespace {}  // namespace
 
 TEST_CASE("blend modes follow their formulas", "[nodes][blend]") {
   const double s = 0.7, d = 0.4, op = 0.6, mask = 0.5;
@@ -125,7 +123,8 @@ TEST_CASE("gradient map interpolates between sorted keys", "[nodes][gradient]") 
     m.params["gradientrgba"] = ParamValue::array({1.0, 1, 0, 0, 1, 0.0, 0, 0, 1, 1, 0.5, 0, 1, 0, 1});
     r.g.connect("i", "output", "m", "input1");
     at::Tensor out = r.run("m").mean({0, 2, 3});
-    double red = x <= 0.5 ? 0.0 : (x - 0.5) / 0.5, green = x <= 0.5 ? x / 0.5 : 1 - (x - 0.5) / 0.5, blue = x <= 0.5 ? 1 - x / 0.5 : 0;
+    double red = x <= 0.5 ? 0.0 : (x - 0.5) / 0.5, green = x <= 0.5 ? x / 0.5 : 1 - (x - 0.5) / 0.5,
+           blue = x <= 0.5 ? 1 - x / 0.5 : 0;
     CHECK(out[0].item<double>() == Approx(red).margin(1e-5));
     CHECK(out[1].item<double>() == Approx(green).margin(1e-5));
     CHECK(out[2].item<double>() == Approx(blue).margin(1e-5));
@@ -175,7 +174,8 @@ TEST_CASE("blur keeps the mean, lowers the variance, and more blur lowers it mor
   CHECK(lots.std().item<double>() < some.std().item<double>());
 }
 
-TEST_CASE("normal: flat height is (0.5, 0.5, 1), slopes tilt away from the rise, conventions flip green", "[nodes][normal]") {
+TEST_CASE("normal: flat height is (0.5, 0.5, 1), slopes tilt away from the rise, conventions flip green",
+          "[nodes][normal]") {
   auto run = [](bool opengl, bool ramp) {
     Rig r;
     if (ramp) {

@@ -170,7 +170,9 @@ TEST_CASE("distance: a single dot gives a radial linear falloff of the right rad
     // The falloff ends within a pixel of `distance` beyond the dot's edge.
     CHECK(std::abs((last + 0.5) - reach) <= 1.0);
     // Diagonally the distance is Euclidean.
-    for (int j : {3, 5}) CHECK(val(f, 0, 64 + j, 64 + j) == Approx(std::clamp(1.0 - (j * std::sqrt(2.0) - 0.5) / reach, 0.0, 1.0)).margin(1e-5));
+    for (int j : {3, 5})
+      CHECK(val(f, 0, 64 + j, 64 + j) ==
+            Approx(std::clamp(1.0 - (j * std::sqrt(2.0) - 0.5) / reach, 0.0, 1.0)).margin(1e-5));
   }
 }
 
@@ -222,7 +224,10 @@ TEST_CASE("distance with a source: every pixel takes the source at its nearest s
   REQUIRE(sites.size() == 2);
   for (int x = 0; x < 64; ++x) {
     // The nearest line, measured around the tile.
-    auto gap = [&](int s) { int g = std::abs(x - s); return std::min(g, 64 - g); };
+    auto gap = [&](int s) {
+      int g = std::abs(x - s);
+      return std::min(g, 64 - g);
+    };
     const int near = gap(sites[0]) <= gap(sites[1]) ? sites[0] : sites[1];
     if (gap(sites[0]) == gap(sites[1])) continue;  // a tie: either is right
     INFO("column " << x);
@@ -300,8 +305,12 @@ TEST_CASE("curve: the identity, and a three-point curve by hand", "[nodes][curve
   // Points (0, 0), (0.5, 0.8), (1, 1), given out of order.
   // Linear: 0.25 -> 0.4, 0.75 -> 0.9. Smooth (PCHIP): secants 1.6 and 0.4, tangents 1.6, 0.64, 0.4;
   // the Hermite cubic at the segment midpoints gives 0.46 and 0.915.
-  struct Case { double x; double linear, smooth; };
-  for (Case k : {Case{0.25, 0.4, 0.46}, Case{0.75, 0.9, 0.915}, Case{0.5, 0.8, 0.8}, Case{0.0, 0.0, 0.0}, Case{1.0, 1.0, 1.0}}) {
+  struct Case {
+    double x;
+    double linear, smooth;
+  };
+  for (Case k :
+       {Case{0.25, 0.4, 0.46}, Case{0.75, 0.9, 0.915}, Case{0.5, 0.8, 0.8}, Case{0.0, 0.0, 0.0}, Case{1.0, 1.0, 1.0}}) {
     for (int mode : {0, 1}) {
       INFO("x " << k.x << " interpolation " << mode);
       Rig r;
@@ -444,14 +453,15 @@ TEST_CASE("fxmaps: the seed changes the pattern but not its statistics, hurst se
   full.params["colorswitch"] = ParamValue::boolean(false);
   auto all = r.all(64);
   at::Tensor clipped = all.at("f:output"), whole = all.at("g:output");
-  CHECK(at::allclose(clipped.narrow(2, 0, 32).narrow(3, 16, 32), whole.narrow(2, 0, 32).narrow(3, 16, 32) * 0.5, 1e-5, 1e-5));
+  CHECK(at::allclose(clipped.narrow(2, 0, 32).narrow(3, 16, 32), whole.narrow(2, 0, 32).narrow(3, 16, 32) * 0.5, 1e-5,
+                     1e-5));
   CHECK(clipped.narrow(2, 32, 32).abs().max().item<double>() == 0.0);
   CHECK(clipped.narrow(3, 0, 16).abs().max().item<double>() == 0.0);
 }
 
 TEST_CASE("the atomic nodes evaluate batches of parameter sets like one set at a time", "[nodes][batch]") {
-  for (const std::string type : {"directionalwarp", "dirmotionblur", "sharpen", "emboss", "distance", "curve",
-                                 "dyngradient", "fxmaps"}) {
+  for (const std::string type :
+       {"directionalwarp", "dirmotionblur", "sharpen", "emboss", "distance", "curve", "dyngradient", "fxmaps"}) {
     INFO(type);
     Graph g = mgtest::harness(type);
     ParameterSet base = parameters_of(g, true);

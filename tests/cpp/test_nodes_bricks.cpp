@@ -30,7 +30,9 @@ at::Tensor bricks(const std::function<void(Node&)>& set, int res = 128) {
 }
 
 // Share of pixels in the gaps (height 0) on one row / column of the image.
-double gap_share_row(const at::Tensor& img, std::int64_t row) { return (img[0][0][row] < 1e-6).to(at::kDouble).mean().item<double>(); }
+double gap_share_row(const at::Tensor& img, std::int64_t row) {
+  return (img[0][0][row] < 1e-6).to(at::kDouble).mean().item<double>();
+}
 
 // Number of gap runs (vertical joints) along one row of the image, wrapping around.
 int gap_runs(const at::Tensor& img, std::int64_t row) {
@@ -87,7 +89,8 @@ TEST_CASE("brick_generator: tiles, seeds vary bricks not their statistics, heigh
   // Heights between 0.3 and 1: brick tops vary; with x = y they are all equal.
   at::Tensor flat = bricks([](Node& b) { b.params["Bevel"] = ParamValue::vec({0.0, 0.0, 0.0, 0.0}); });
   at::Tensor tops = flat.masked_select(flat > 1e-6);
-  CHECK(avg((tops > 0.99).to(at::kDouble)) > 0.7);  // all but the antialiased edge pixels (1 px around 32 x 16 px bricks)
+  CHECK(avg((tops > 0.99).to(at::kDouble)) >
+        0.7);  // all but the antialiased edge pixels (1 px around 32 x 16 px bricks)
   // A wider bevel lowers the mean height; a higher foot raises it.
   at::Tensor narrow = bricks([](Node& b) { b.params["Bevel"] = ParamValue::vec({0.05, 0.05, 0.0, 0.0}); });
   at::Tensor wide = bricks([](Node& b) { b.params["Bevel"] = ParamValue::vec({0.8, 0.8, 0.0, 0.0}); });

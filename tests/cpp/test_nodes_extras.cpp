@@ -84,9 +84,9 @@ mgtest::HarnessHook hook(&extras_harness);
 }  // namespace
 
 TEST_CASE("extras generators stay in [0,1] and draw something", "[nodes][extras]") {
-  for (const char* type : {"scratches_generator", "scratches_1", "scratches_2", "fur_1", "fur_2", "fur_3", "fur_4", "fibers_1",
-                           "fibers_2", "mesh_1", "polygon_1", "weave_1", "weave_3", "alveolus", "parquet_1", "creased",
-                           "dirt_gradient", "splatter_circular", "tile_sampler"}) {
+  for (const char* type : {"scratches_generator", "scratches_1", "scratches_2", "fur_1", "fur_2", "fur_3", "fur_4",
+                           "fibers_1", "fibers_2", "mesh_1", "polygon_1", "weave_1", "weave_3", "alveolus", "parquet_1",
+                           "creased", "dirt_gradient", "splatter_circular", "tile_sampler"}) {
     INFO(type);
     Rig r(64);
     r.add("x", type);

@@ -68,7 +68,8 @@ double lo(const at::Tensor& t) { return t.min().item<double>(); }
 double hi(const at::Tensor& t) { return t.max().item<double>(); }
 
 // Runs a one-input node on a constant grey value.
-double on_gray(const std::string& type, double v, const std::string& slot, std::map<std::string, ParamValue> params = {}) {
+double on_gray(const std::string& type, double v, const std::string& slot,
+               std::map<std::string, ParamValue> params = {}) {
   Rig r;
   gray(r, "src", v);
   Node& x = r.add("x", type);
@@ -82,7 +83,9 @@ double on_gray(const std::string& type, double v, const std::string& slot, std::
 TEST_CASE("histogram_scan: position moves the threshold, contrast hardens it", "[nodes][filters]") {
   auto scan = [](double v, double pos, double contrast, bool inv = false) {
     return on_gray("histogram_scan", v, "Input_1",
-                   {{"Position", ParamValue::real(pos)}, {"Contrast", ParamValue::real(contrast)}, {"Invert_Position", ParamValue::boolean(inv)}});
+                   {{"Position", ParamValue::real(pos)},
+                    {"Contrast", ParamValue::real(contrast)},
+                    {"Invert_Position", ParamValue::boolean(inv)}});
   };
   CHECK(scan(0.5, 0.3, 1.0) == Approx(0.0).margin(1e-6));
   CHECK(scan(0.5, 0.7, 1.0) == Approx(1.0).margin(1e-6));
@@ -96,8 +99,8 @@ TEST_CASE("histogram_range compresses values around the position", "[nodes][filt
   CHECK(on_gray("histogram_range", 0.0, "input") == Approx(0.25).margin(1e-6));
   CHECK(on_gray("histogram_range", 1.0, "input") == Approx(0.75).margin(1e-6));
   CHECK(on_gray("histogram_range", 0.3, "input", {{"range", ParamValue::real(1.0)}}) == Approx(0.3).margin(1e-6));
-  CHECK(on_gray("histogram_range", 1.0, "input", {{"position", ParamValue::real(0.2)}, {"range", ParamValue::real(0.2)}}) ==
-        Approx(0.3).margin(1e-6));
+  CHECK(on_gray("histogram_range", 1.0, "input",
+                {{"position", ParamValue::real(0.2)}, {"range", ParamValue::real(0.2)}}) == Approx(0.3).margin(1e-6));
 }
 
 TEST_CASE("histogram_select keeps the band around the position", "[nodes][filters]") {
@@ -109,7 +112,8 @@ TEST_CASE("histogram_select keeps the band around the position", "[nodes][filter
 
 TEST_CASE("invert inverts (colour keeps alpha), and can be switched off", "[nodes][filters]") {
   CHECK(on_gray("invert_grayscale", 0.3, "Source") == Approx(0.7).margin(1e-6));
-  CHECK(on_gray("invert_grayscale", 0.3, "Source", {{"invert", ParamValue::boolean(false)}}) == Approx(0.3).margin(1e-6));
+  CHECK(on_gray("invert_grayscale", 0.3, "Source", {{"invert", ParamValue::boolean(false)}}) ==
+        Approx(0.3).margin(1e-6));
   Rig r;
   color(r, "c", {0.2, 0.4, 0.9, 0.6});
   r.add("x", "invert");
@@ -122,9 +126,12 @@ TEST_CASE("invert inverts (colour keeps alpha), and can be switched off", "[node
 }
 
 TEST_CASE("contrast_luminosity, convert_to_srgb and replace_color follow their formulas", "[nodes][filters]") {
-  CHECK(on_gray("contrast_luminosity_grayscale", 0.5, "Source", {{"Luminosity", ParamValue::real(0.2)}}) == Approx(0.7).margin(1e-6));
-  CHECK(on_gray("contrast_luminosity_grayscale", 0.6, "Source", {{"Contrast", ParamValue::real(0.5)}}) == Approx(0.7).margin(1e-6));
-  CHECK(on_gray("contrast_luminosity_grayscale", 0.6, "Source", {{"Contrast", ParamValue::real(-0.5)}}) == Approx(0.55).margin(1e-6));
+  CHECK(on_gray("contrast_luminosity_grayscale", 0.5, "Source", {{"Luminosity", ParamValue::real(0.2)}}) ==
+        Approx(0.7).margin(1e-6));
+  CHECK(on_gray("contrast_luminosity_grayscale", 0.6, "Source", {{"Contrast", ParamValue::real(0.5)}}) ==
+        Approx(0.7).margin(1e-6));
+  CHECK(on_gray("contrast_luminosity_grayscale", 0.6, "Source", {{"Contrast", ParamValue::real(-0.5)}}) ==
+        Approx(0.55).margin(1e-6));
   CHECK(on_gray("convert_to_srgb", 0.5, "input") == Approx(0.735357).margin(1e-4));
   CHECK(on_gray("convert_to_srgb", 0.0, "input") == Approx(0.0).margin(1e-6));
   CHECK(on_gray("convert_to_srgb", 1.0, "input") == Approx(1.0).margin(1e-5));
@@ -316,7 +323,8 @@ TEST_CASE("vector_warp: a neutral vector map leaves the image", "[nodes][filters
   CHECK((all.at("n:output") - all.at("x:output")).abs().max().item<double>() < 1e-5);
 }
 
-TEST_CASE("make_it_tile: patches keep the range and the seed moves them, photo blends half-shifted copies", "[nodes][filters]") {
+TEST_CASE("make_it_tile: patches keep the range and the seed moves them, photo blends half-shifted copies",
+          "[nodes][filters]") {
   auto patch = [](int seed, double disorder) {
     Rig r;
     noise(r, "n", 4);

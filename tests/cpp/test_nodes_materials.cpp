@@ -7,7 +7,8 @@ using namespace matgraph;
 using mgtest::avg;
 using mgtest::Rig;
 
-TEST_CASE("pbr_base_material: uniform maps from its parameters, and the specular/glossiness outputs", "[nodes][materials]") {
+TEST_CASE("pbr_base_material: uniform maps from its parameters, and the specular/glossiness outputs",
+          "[nodes][materials]") {
   Rig r;
   Node& m = r.add("m", "pbr_base_material");
   m.params["basecolor"] = ParamValue::vec({0.8, 0.4, 0.2, 1.0});

@@ -17,13 +17,20 @@ using mgtest::seal;
 
 namespace {
 
-const std::vector<std::string> kNoises = {"clouds_1",       "clouds_2",      "clouds_3",      "perlin_noise_zoom", "perlin_noise_1",
-                                          "perlin_noise_2", "moisture_noise", "plasma",        "fractal_sum_1",     "fractal_sum_2",
-                                          "fractal_sum_3",  "fractal_sum_4", "white_noise",   "white_noise_fast",  "blue_noise_fast",
-                                          "gaussian_noise", "fluid"};
-const std::vector<std::string> kFilters = {"hbao",           "ambient_occlusion_2", "curvature",    "curvature_smooth",
-                                           "normal_to_height", "normal_combine",    "normal_blend", "normal_normalise",
-                                           "normal_color",   "basecolor_metallic_roughness_to_diffuse_specular_glossiness",
+const std::vector<std::string> kNoises = {
+    "clouds_1",       "clouds_2",         "clouds_3",        "perlin_noise_zoom", "perlin_noise_1", "perlin_noise_2",
+    "moisture_noise", "plasma",           "fractal_sum_1",   "fractal_sum_2",     "fractal_sum_3",  "fractal_sum_4",
+    "white_noise",    "white_noise_fast", "blue_noise_fast", "gaussian_noise",    "fluid"};
+const std::vector<std::string> kFilters = {"hbao",
+                                           "ambient_occlusion_2",
+                                           "curvature",
+                                           "curvature_smooth",
+                                           "normal_to_height",
+                                           "normal_combine",
+                                           "normal_blend",
+                                           "normal_normalise",
+                                           "normal_color",
+                                           "basecolor_metallic_roughness_to_diffuse_specular_glossiness",
                                            "pbr_metal_reflectance"};
 
 bool normals_noises_harness(const NodeType& t, Node& n) {
@@ -138,7 +145,8 @@ TEST_CASE("white noise is uniform per pixel at 256 px, blue noise lacks low freq
   CHECK(sd(bb) / sd(b) < 0.5 * sd(bw) / sd(w));
 }
 
-TEST_CASE("hbao and ambient_occlusion_2: flat is open, a pit is occluded, deeper is darker", "[nodes][normals_noises]") {
+TEST_CASE("hbao and ambient_occlusion_2: flat is open, a pit is occluded, deeper is darker",
+          "[nodes][normals_noises]") {
   for (const std::string type : {"hbao", "ambient_occlusion_2"}) {
     INFO(type);
     const std::string in = type == "hbao" ? "input" : "Source";
@@ -191,13 +199,14 @@ TEST_CASE("metallic/roughness to diffuse/specular/glossiness follows the PBR con
   CHECK(d0[2].item<double>() == Approx(0.2).margin(1e-4));
   const double f0 = 1.055 * std::pow(0.04, 1.0 / 2.4) - 0.055;  // 0.04 linear in sRGB
   CHECK(s0[1].item<double>() == Approx(f0).margin(1e-4));
-  CHECK(d1[0].item<double>() == Approx(0.0).margin(1e-5));   // metal: no diffuse
-  CHECK(s1[0].item<double>() == Approx(0.8).margin(1e-4));   // metal: specular is the base colour
+  CHECK(d1[0].item<double>() == Approx(0.0).margin(1e-5));  // metal: no diffuse
+  CHECK(s1[0].item<double>() == Approx(0.8).margin(1e-4));  // metal: specular is the base colour
   CHECK(s1[1].item<double>() == Approx(0.5).margin(1e-4));
   CHECK(avg(run(0.5, "glossiness")) == Approx(0.7).margin(1e-5));
 }
 
-TEST_CASE("normal utilities: normalise, combine with flat, blend by opacity, uniform colour", "[nodes][normals_noises]") {
+TEST_CASE("normal utilities: normalise, combine with flat, blend by opacity, uniform colour",
+          "[nodes][normals_noises]") {
   const std::vector<double> tilted = {0.75, 0.4, 0.8, 1.0};
   auto unit = [](const at::Tensor& img) {
     at::Tensor n = img.narrow(1, 0, 3) * 2.0 - 1.0;

@@ -150,16 +150,31 @@ TEST_CASE("tile_generator: masks, opacity and blending", "[nodes][patterns_spots
   };
   const double full = avg(tiles(base));
   CHECK(full == Approx(0.64).margin(0.02));
-  at::Tensor checker = tiles([&](Node& t) { base(t); t.params["CheckerMask"] = ParamValue::boolean(true); });
+  at::Tensor checker = tiles([&](Node& t) {
+    base(t);
+    t.params["CheckerMask"] = ParamValue::boolean(true);
+  });
   CHECK(avg(checker) == Approx(full / 2).margin(0.01));
-  at::Tensor rows = tiles([&](Node& t) { base(t); t.params["HorizontalMask"] = ParamValue::boolean(true); });
+  at::Tensor rows = tiles([&](Node& t) {
+    base(t);
+    t.params["HorizontalMask"] = ParamValue::boolean(true);
+  });
   CHECK(avg(rows) == Approx(full / 2).margin(0.01));
-  at::Tensor none = tiles([&](Node& t) { base(t); t.params["RandomMask"] = ParamValue::real(1.0); });
+  at::Tensor none = tiles([&](Node& t) {
+    base(t);
+    t.params["RandomMask"] = ParamValue::real(1.0);
+  });
   CHECK(avg(none) < 0.02);
-  at::Tensor some = tiles([&](Node& t) { base(t); t.params["RandomMask"] = ParamValue::real(0.5); });
+  at::Tensor some = tiles([&](Node& t) {
+    base(t);
+    t.params["RandomMask"] = ParamValue::real(0.5);
+  });
   CHECK(avg(some) > 0.15 * full);
   CHECK(avg(some) < 0.85 * full);
-  at::Tensor dim = tiles([&](Node& t) { base(t); t.params["GlobalOpacity"] = ParamValue::real(0.5); });
+  at::Tensor dim = tiles([&](Node& t) {
+    base(t);
+    t.params["GlobalOpacity"] = ParamValue::real(0.5);
+  });
   CHECK(avg(dim) == Approx(full * 0.5).margin(0.01));
   // Overlapping tiles (negative interstice): add sums them (clamped), max keeps the brighter.
   auto overlap = [&](int mode) {
@@ -186,17 +201,16 @@ TEST_CASE("tile_generator: rotation turns the patterns, luminance variation dark
     });
   };
   at::Tensor upright = bar(0.0), turned = bar(90.0);
-  CHECK(avg(upright) == Approx(avg(turned)).margin(0.01));  // same area
+  CHECK(avg(upright) == Approx(avg(turned)).margin(0.01));                       // same area
   CHECK((upright - turned.transpose(2, 3)).abs().mean().item<double>() < 0.01);  // a quarter turn of a symmetric bar
-  at::Tensor lum = tiles([](Node& t) {
-    t.params["Luminance_Variation-Contrast"] = ParamValue::vec({1.0, 0.0});
-  });
+  at::Tensor lum = tiles([](Node& t) { t.params["Luminance_Variation-Contrast"] = ParamValue::vec({1.0, 0.0}); });
   CHECK(lum.min().item<double>() >= 0.0);
   CHECK(lum.std().item<double>() > 0.1);
   CHECK(avg(lum) == Approx(0.5).margin(0.2));
 }
 
-TEST_CASE("bnw_spots: range, seeds change the pattern not its statistics, scale sets the size", "[nodes][patterns_spots]") {
+TEST_CASE("bnw_spots: range, seeds change the pattern not its statistics, scale sets the size",
+          "[nodes][patterns_spots]") {
   for (const std::string type : {"bnw_spots_1", "bnw_spots_2", "bnw_spots_3"}) {
     INFO(type);
     auto run = [&](int seed, int scale) {
@@ -246,7 +260,7 @@ TEST_CASE("cells: borders are dark, edge width and scale act", "[nodes][patterns
   // cells_4 with no disorder: a regular grid, 0 at every cell centre.
   at::Tensor grid = run("cells_4", [](Node& n) { n.params["disorder"] = ParamValue::real(0.0); });
   CHECK(grid[0][0][8][8].item<double>() < 0.1);  // 8 cells of 16 px: centre of cell (0, 0) near pixel 8
-  CHECK(grid[0][0][0][0].item<double>() > 0.6);   // a cell corner
+  CHECK(grid[0][0][0][0].item<double>() > 0.6);  // a cell corner
 }
 
 TEST_CASE("gradient_linear_2 and _3: symmetric and shifted ramps", "[nodes][patterns_spots]") {
@@ -284,9 +298,9 @@ at::Tensor one(const std::string& type, const std::function<void(Node&)>& set, i
 }  // namespace
 
 TEST_CASE("noises and dirt: ranges, seeds change the pattern not its statistics", "[nodes][patterns_spots]") {
-  for (const std::string type : {"anisotropic_noise", "directionnal_noise", "vertical_noise", "directional_noise_4", "dirt_1",
-                                 "dirt_2", "dirt_3", "dirt_4", "dirt_5", "dirt_6", "crystal_1", "crystal_2", "gaussian_spots_1",
-                                 "gaussian_spots_2", "herb_1", "wood_fibers_1", "wood_fibers_2"}) {
+  for (const std::string type : {"anisotropic_noise", "directionnal_noise", "vertical_noise", "directional_noise_4",
+                                 "dirt_1", "dirt_2", "dirt_3", "dirt_4", "dirt_5", "dirt_6", "crystal_1", "crystal_2",
+                                 "gaussian_spots_1", "gaussian_spots_2", "herb_1", "wood_fibers_1", "wood_fibers_2"}) {
     INFO(type);
     at::Tensor a = one(type, [](Node& n) { n.params["randomseed"] = ParamValue::integer(1); });
     at::Tensor b = one(type, [](Node& n) { n.params["randomseed"] = ParamValue::integer(2); });
@@ -301,7 +315,8 @@ TEST_CASE("noises and dirt: ranges, seeds change the pattern not its statistics"
 TEST_CASE("streak noises run along their direction", "[nodes][patterns_spots]") {
   // Along the streaks neighbouring pixels differ less than across them.
   auto along_across = [](const at::Tensor& x) {
-    const double du = (x - at::roll(x, 1, 3)).abs().mean().item<double>(), dv = (x - at::roll(x, 1, 2)).abs().mean().item<double>();
+    const double du = (x - at::roll(x, 1, 3)).abs().mean().item<double>(),
+                 dv = (x - at::roll(x, 1, 2)).abs().mean().item<double>();
     return du / dv;
   };
   CHECK(along_across(one("anisotropic_noise", [](Node&) {})) < 0.5);
@@ -313,7 +328,8 @@ TEST_CASE("streak noises run along their direction", "[nodes][patterns_spots]") 
   // Smoothness 0 makes hard steps between rows: larger jumps across the rows.
   at::Tensor hard = one("anisotropic_noise", [](Node& n) { n.params["Smoothness"] = ParamValue::real(0.0); });
   at::Tensor soft = one("anisotropic_noise", [](Node& n) { n.params["Smoothness"] = ParamValue::real(1.0); });
-  CHECK((hard - at::roll(hard, 1, 2)).abs().max().item<double>() > (soft - at::roll(soft, 1, 2)).abs().max().item<double>());
+  CHECK((hard - at::roll(hard, 1, 2)).abs().max().item<double>() >
+        (soft - at::roll(soft, 1, 2)).abs().max().item<double>());
 }
 
 TEST_CASE("dirt is sparse white on black", "[nodes][patterns_spots]") {
@@ -327,7 +343,8 @@ TEST_CASE("dirt is sparse white on black", "[nodes][patterns_spots]") {
 }
 
 TEST_CASE("checker_1 and stripes", "[nodes][patterns_spots]") {
-  at::Tensor ch = one("checker_1", [](Node& n) { n.params["Tiling"] = ParamValue::integer(2); }, 64);
+  at::Tensor ch = one(
+      "checker_1", [](Node& n) { n.params["Tiling"] = ParamValue::integer(2); }, 64);
   CHECK(avg(ch) == Approx(0.5).margin(1e-6));
   CHECK(ch[0][0][8][8].item<double>() == Approx(1.0));
   CHECK(ch[0][0][8][24].item<double>() == Approx(0.0));

@@ -56,7 +56,7 @@ TEST_CASE("optimisation recovers perturbed parameters of bundled graphs", "[opti
     CHECK(r.steps == 200);
     CHECK(r.losses.size() == 200);
     CHECK(r.initial_loss == Approx(r.losses.front()));
-    CHECK(r.initial_loss >= (smooth ? 10.0 : 2.0) * r.best_loss);  // the loss falls tenfold
+    CHECK(r.initial_loss >= (smooth ? 10.0 : 2.0) * r.best_loss);                              // the loss falls tenfold
     if (smooth) CHECK(weighted_error(truth, r.graph, 64) < weighted_error(truth, start, 64));  // back towards the truth
     CHECK(!r.parameters.empty());
     validate(r.graph);

@@ -36,7 +36,7 @@ TEST_CASE("rougher surfaces widen and dim the highlight", "[render]") {
 TEST_CASE("black metal shows only a specular lobe tinted by the base colour", "[render]") {
   at::Tensor black = render(flat(0.0, 0.4, 1.0));
   CHECK(black[0][0][0][0].item<double>() < 0.02);  // no diffuse term
-  Maps gold = flat(0.0, 0.9, 1.0);  // rough enough that the lobe does not saturate
+  Maps gold = flat(0.0, 0.9, 1.0);                 // rough enough that the lobe does not saturate
   gold.basecolor = at::tensor({1.0f, 0.8f, 0.3f}).view({1, 3, 1, 1}).expand({1, 3, 64, 64});
   at::Tensor g = render(gold);
   CHECK(g[0][0][31][31].item<double>() > g[0][2][31][31].item<double>());

@@ -44,7 +44,8 @@ std::string package(const std::string& nodes, const std::vector<std::pair<int, s
     outs += "<graphoutput><identifier v=\"" + usage + "\"/><uid v=\"" + std::to_string(uid) +
             "\"/><usages><usage><name v=\"" + usage + "\"/></usage></usages></graphoutput>";
   return "<?xml version=\"1.0\"?><package><dependencies/><content><graph><identifier v=\"generated\"/>"
-         "<paraminputs>" + paraminputs + "</paraminputs><graphOutputs>" + outs + "</graphOutputs><compNodes>" + nodes +
+         "<paraminputs>" +
+         paraminputs + "</paraminputs><graphOutputs>" + outs + "</graphOutputs><compNodes>" + nodes +
          "</compNodes></graph></content></package>";
 }
 
@@ -52,15 +53,20 @@ std::string uniform_node(int uid, bool color, const std::string& rgba) {
   return "<compNode><uid v=\"" + std::to_string(uid) + "\"/><compOutputs><compOutput><uid v=\"" +
          std::to_string(uid + 1) + "\"/><comptype v=\"" + (color ? "1" : "2") +
          "\"/></compOutput></compOutputs><compImplementation><compFilter><filter v=\"uniform\"/><parameters>"
-         "<parameter><name v=\"colorswitch\"/><paramValue><constantValueBool v=\"" + (color ? "1" : "0") +
-         "\"/></paramValue></parameter><parameter><name v=\"outputcolor\"/><paramValue><constantValueFloat4 v=\"" + rgba +
-         "\"/></paramValue></parameter></parameters></compFilter></compImplementation></compNode>";
+         "<parameter><name v=\"colorswitch\"/><paramValue><constantValueBool v=\"" +
+         (color ? "1" : "0") +
+         "\"/></paramValue></parameter><parameter><name v=\"outputcolor\"/><paramValue><constantValueFloat4 v=\"" +
+         rgba + "\"/></paramValue></parameter></parameters></compFilter></compImplementation></compNode>";
 }
 
 std::string bridge_node(int uid, int source, int graph_output) {
-  return "<compNode><uid v=\"" + std::to_string(uid) + "\"/><connections><connection><identifier v=\"inputNodeOutput\"/>"
-         "<connRef v=\"" + std::to_string(source) + "\"/></connection></connections><compImplementation><compOutputBridge>"
-         "<output v=\"" + std::to_string(graph_output) + "\"/></compOutputBridge></compImplementation></compNode>";
+  return "<compNode><uid v=\"" + std::to_string(uid) +
+         "\"/><connections><connection><identifier v=\"inputNodeOutput\"/>"
+         "<connRef v=\"" +
+         std::to_string(source) +
+         "\"/></connection></connections><compImplementation><compOutputBridge>"
+         "<output v=\"" +
+         std::to_string(graph_output) + "\"/></compOutputBridge></compImplementation></compNode>";
 }
 
 // A filter node with one output (uid + 1), the given connections (slot, source uid) and parameters XML.
@@ -103,9 +109,10 @@ std::string with_opacity_function(const std::string& param_nodes) {
   auto b = text.find("</parameter>", a);
   REQUIRE(a != std::string::npos);
   REQUIRE(b != std::string::npos);
-  return text.replace(a, b + 12 - a,
-                      "<parameter><name v=\"opacitymult\"/><paramValue><dynamicValue><rootnode v=\"900\"/><paramNodes>" +
-                          param_nodes + "</paramNodes></dynamicValue></paramValue></parameter>");
+  return text.replace(
+      a, b + 12 - a,
+      "<parameter><name v=\"opacitymult\"/><paramValue><dynamicValue><rootnode v=\"900\"/><paramNodes>" + param_nodes +
+          "</paramNodes></dynamicValue></paramValue></parameter>");
 }
 
 std::string pnode(int uid, const std::string& function, const std::vector<std::pair<std::string, int>>& inputs = {},
@@ -118,7 +125,8 @@ std::string pnode(int uid, const std::string& function, const std::vector<std::p
     s += "</connections>";
   }
   if (!constant.empty())
-    s += "<funcDatas><funcData><name v=\"" + function + "\"/><constantValue>" + constant + "</constantValue></funcData></funcDatas>";
+    s += "<funcDatas><funcData><name v=\"" + function + "\"/><constantValue>" + constant +
+         "</constantValue></funcData></funcDatas>";
   return s + "</paramNode>";
 }
 
@@ -184,7 +192,8 @@ TEST_CASE("sbs: structural problems name the node", "[sbs]") {
       {replaced(v, "<uid v=\"150\"/>", "<uid v=\"120\"/>"), "duplicate node uid 120"},
       {replaced(v, "<uid v=\"150\"/>", "<uid v=\"x15\"/>"), "uid 'x15' is not a number"},
       {replaced(replaced(v, "<package>", "<notpackage>"), "</package>", "</notpackage>"), "not a Substance package"},
-      {replaced(v, "<connRefOutput v=\"111\"/>", "<connRefOutput v=\"999\"/>"), "connRefOutput 999 is not an output of node 110"},
+      {replaced(v, "<connRefOutput v=\"111\"/>", "<connRefOutput v=\"999\"/>"),
+       "connRefOutput 999 is not an output of node 110"},
       {replaced(v, "<constantValueFloat4 v=\"0.25 0.25 0.25 1\"/>", "<constantValueColour v=\"0.25 0.25 0.25 1\"/>"),
        "unexpected element <constantValueColour>"},
       {replaced(v, "<constantValueFloat4 v=\"0.25 0.25 0.25 1\"/>", "<constantValueFloat4 v=\"0.25 0.25 0.25\"/>"),
@@ -201,7 +210,8 @@ TEST_CASE("sbs: structural problems name the node", "[sbs]") {
   for (const auto& [text, fragment] : cases) {
     INFO(fragment);
     CHECK_THROWS_AS(import_sbs_text(text, lenient(), "case.sbs"), ParseError);
-    CHECK_THROWS_WITH(import_sbs_text(text, lenient(), "case.sbs"), Catch::Contains(fragment) && Catch::Contains("case.sbs"));
+    CHECK_THROWS_WITH(import_sbs_text(text, lenient(), "case.sbs"),
+                      Catch::Contains(fragment) && Catch::Contains("case.sbs"));
   }
   SbsImportOptions named;
   named.graph_name = "nope";
@@ -239,7 +249,8 @@ TEST_CASE("sbs: a small handmade graph imports strictly with its values", "[sbs]
   CHECK(b->params.at("opacitymult").values.at(0) == Approx(0.4));
   CHECK(g.find("n140")->type == "output_basecolor");
   CHECK(g.find("n160")->type == "output_roughness");
-  CHECK(std::find(g.edges().begin(), g.edges().end(), Edge{"n120", "output", "n130", "destination"}) != g.edges().end());
+  CHECK(std::find(g.edges().begin(), g.edges().end(), Edge{"n120", "output", "n130", "destination"}) !=
+        g.edges().end());
 
   // Base parameters are one note for the graph, not one per node.
   CHECK(std::count_if(r.report.notes.begin(), r.report.notes.end(),
@@ -261,16 +272,17 @@ TEST_CASE("sbs: a small handmade graph imports strictly with its values", "[sbs]
 }
 
 TEST_CASE("sbs: dynamic values evaluate, or take the default with a note", "[sbs]") {
-  auto import_with = [](const std::string& nodes) { return import_sbs_text(with_opacity_function(nodes), {}, "dyn.sbs"); };
+  auto import_with = [](const std::string& nodes) {
+    return import_sbs_text(with_opacity_function(nodes), {}, "dyn.sbs");
+  };
   const std::string contrast = "<constantValueString v=\"contrast\"/>";
 
   // ifelse(gt(contrast, 0.5), 0.3, 0.7) -> 0.3
-  auto r = import_with(pnode(900, "ifelse", {{"condition", 901}, {"ifpath", 902}, {"elsepath", 903}}) +
-                       pnode(901, "gt", {{"a", 904}, {"b", 905}}) +
-                       pnode(902, "const_float1", {}, "<constantValueFloat1 v=\"0.3\"/>") +
-                       pnode(903, "const_float1", {}, "<constantValueFloat1 v=\"0.7\"/>") +
-                       pnode(904, "get_float1", {}, contrast) +
-                       pnode(905, "const_float1", {}, "<constantValueFloat1 v=\"0.5\"/>"));
+  auto r = import_with(
+      pnode(900, "ifelse", {{"condition", 901}, {"ifpath", 902}, {"elsepath", 903}}) +
+      pnode(901, "gt", {{"a", 904}, {"b", 905}}) + pnode(902, "const_float1", {}, "<constantValueFloat1 v=\"0.3\"/>") +
+      pnode(903, "const_float1", {}, "<constantValueFloat1 v=\"0.7\"/>") + pnode(904, "get_float1", {}, contrast) +
+      pnode(905, "const_float1", {}, "<constantValueFloat1 v=\"0.5\"/>"));
   CHECK(opacity_of(r) == Approx(0.3));
 
   // lerp(0, 1, swizzle1(get_float2 $sizelog2) / 18) = 9 / 18 (the graph's outputsize is 9 9)
@@ -284,8 +296,9 @@ TEST_CASE("sbs: dynamic values evaluate, or take the default with a note", "[sbs
 
   // tofloat(toint1(2.7)) / 4 = 0.5; vector4 of two vector2 feeds levels elsewhere, here min/max/abs.
   r = import_with(pnode(900, "min", {{"a", 901}, {"b", 904}}) + pnode(901, "div", {{"a", 902}, {"b", 903}}) +
-                  pnode(902, "tofloat", {{"value", 905}}) + pnode(903, "const_float1", {}, "<constantValueFloat1 v=\"4\"/>") +
-                  pnode(904, "abs", {{"a", 906}}) + pnode(905, "toint1", {{"value", 907}}) +
+                  pnode(902, "tofloat", {{"value", 905}}) +
+                  pnode(903, "const_float1", {}, "<constantValueFloat1 v=\"4\"/>") + pnode(904, "abs", {{"a", 906}}) +
+                  pnode(905, "toint1", {{"value", 907}}) +
                   pnode(906, "const_float1", {}, "<constantValueFloat1 v=\"-0.9\"/>") +
                   pnode(907, "const_float1", {}, "<constantValueFloat1 v=\"2.7\"/>"));
   CHECK(opacity_of(r) == Approx(0.5));
@@ -302,9 +315,12 @@ TEST_CASE("sbs: dynamic values evaluate, or take the default with a note", "[sbs
   const std::vector<std::pair<std::string, std::string>> failures = {
       {pnode(900, "frobnicate", {{"a", 901}}) + pnode(901, "const_float1"), "unknown function 'frobnicate'"},
       {pnode(900, "mul", {{"a", 901}}) + pnode(901, "const_float1"), "input 'b' is not connected"},
-      {pnode(900, "add", {{"a", 901}, {"b", 902}}) + pnode(901, "abs", {{"a", 900}}) + pnode(902, "const_float1"), "cycle"},
-      {pnode(900, "get_float1", {}, "<constantValueString v=\"no_such_input\"/>"), "no input parameter 'no_such_input'"},
-      {pnode(900, "div", {{"a", 901}, {"b", 902}}) + pnode(901, "const_float1") + pnode(902, "const_float1"), "division by zero"},
+      {pnode(900, "add", {{"a", 901}, {"b", 902}}) + pnode(901, "abs", {{"a", 900}}) + pnode(902, "const_float1"),
+       "cycle"},
+      {pnode(900, "get_float1", {}, "<constantValueString v=\"no_such_input\"/>"),
+       "no input parameter 'no_such_input'"},
+      {pnode(900, "div", {{"a", 901}, {"b", 902}}) + pnode(901, "const_float1") + pnode(902, "const_float1"),
+       "division by zero"},
       {pnode(901, "const_float1"), "root paramNode 900 does not exist"},
   };
   for (const auto& [nodes, why] : failures) {
@@ -333,8 +349,9 @@ TEST_CASE("sbs: unknown library nodes fail strict imports and are substituted in
   REQUIRE(s.graph.find("n200"));
   CHECK(s.graph.find("n200")->type == "no_such_noise");
   CHECK_THROWS_AS(load_sbs(data("unknown_library.sbs")), ImportError);
-  CHECK_THROWS_WITH(load_sbs(data("unknown_library.sbs")),
-                    Catch::Contains("no_such_noise") && Catch::Contains("no_such_filter") && Catch::Contains("blend.no_such_param"));
+  CHECK_THROWS_WITH(load_sbs(data("unknown_library.sbs")), Catch::Contains("no_such_noise") &&
+                                                               Catch::Contains("no_such_filter") &&
+                                                               Catch::Contains("blend.no_such_param"));
 
   SbsImport l = import_sbs(data("unknown_library.sbs"), lenient());
   REQUIRE(l.imported);
@@ -366,9 +383,12 @@ TEST_CASE("sbs: colour into a grayscale slot inserts a conversion", "[sbs]") {
   REQUIRE(c);
   CHECK(c->type == "grayscaleconversion");
   CHECK(c->params.at("channelsweights") == ParamValue::vec({0.299, 0.587, 0.114, 0.0}));
-  CHECK(std::find(g.edges().begin(), g.edges().end(), Edge{"n10", "output", "n10_output_gray", "input1"}) != g.edges().end());
-  CHECK(std::find(g.edges().begin(), g.edges().end(), Edge{"n10_output_gray", "output", "n30", "input"}) != g.edges().end());
-  CHECK(std::find(g.edges().begin(), g.edges().end(), Edge{"n10_output_gray", "output", "n20", "input1"}) != g.edges().end());
+  CHECK(std::find(g.edges().begin(), g.edges().end(), Edge{"n10", "output", "n10_output_gray", "input1"}) !=
+        g.edges().end());
+  CHECK(std::find(g.edges().begin(), g.edges().end(), Edge{"n10_output_gray", "output", "n30", "input"}) !=
+        g.edges().end());
+  CHECK(std::find(g.edges().begin(), g.edges().end(), Edge{"n10_output_gray", "output", "n20", "input1"}) !=
+        g.edges().end());
   CHECK(has_line(r.report.notes, "grayscaleconversion"));
   EvalOptions eo;
   eo.resolution = 32;
@@ -379,24 +399,29 @@ TEST_CASE("sbs: colour into a grayscale slot inserts a conversion", "[sbs]") {
 TEST_CASE("sbs: parameter conversion, gradients, enums, outputs and fallbacks", "[sbs]") {
   const std::string gradient_keys =
       "<paramsArrays><paramsArray><name v=\"gradientrgba\"/><paramsArrayCells>"
-      "<paramsArrayCell><parameters>" + float_param("position", "constantValueFloat1", "1") +
-      float_param("value", "constantValueFloat4", "1 0.5 0 1") + "</parameters></paramsArrayCell>"
-      "<paramsArrayCell><parameters>" + float_param("position", "constantValueFloat1", "0") +
-      float_param("midpoint", "constantValueFloat1", "0") + float_param("value", "constantValueFloat4", "0 0 0 1") +
+      "<paramsArrayCell><parameters>" +
+      float_param("position", "constantValueFloat1", "1") + float_param("value", "constantValueFloat4", "1 0.5 0 1") +
       "</parameters></paramsArrayCell>"
-      "<paramsArrayCell><parameters>" + float_param("position", "constantValueFloat1", "0.5") +
-      float_param("value", "constantValueFloat3", "0.2 0.3 0.4") + "</parameters></paramsArrayCell>"
+      "<paramsArrayCell><parameters>" +
+      float_param("position", "constantValueFloat1", "0") + float_param("midpoint", "constantValueFloat1", "0") +
+      float_param("value", "constantValueFloat4", "0 0 0 1") +
+      "</parameters></paramsArrayCell>"
+      "<paramsArrayCell><parameters>" +
+      float_param("position", "constantValueFloat1", "0.5") +
+      float_param("value", "constantValueFloat3", "0.2 0.3 0.4") +
+      "</parameters></paramsArrayCell>"
       "</paramsArrayCells></paramsArray></paramsArrays>";
-  std::string text = package(uniform_node(10, false, "0.5 0.5 0.5 1") +
-                                 filter_node(20, "gradient", true, {{"input1", 10}}, "", gradient_keys) +
-                                 filter_node(30, "blend", true, {{"source", 20}, {"destination", 20}},
-                                             float_param("opacitymult", "constantValueFloat1", "1.5") +
-                                                 float_param("blendingmode", "constantValueInt32", "42") +
-                                                 float_param("outputsize", "constantValueInt2", "1 1")) +
-                                 filter_node(40, "levels", true, {{"input1", 30}}, float_param("outputsize", "constantValueInt2", "0 0")) +
-                                 bridge_node(50, 40, 1000) + bridge_node(60, 10, 1001) + bridge_node(70, 10, 1002) +
-                                 uniform_node(80, false, "0.1 0.1 0.1 1"),
-                             {{1000, "baseColor"}, {1001, "roughness"}, {1002, "roughness"}});
+  std::string text = package(
+      uniform_node(10, false, "0.5 0.5 0.5 1") +
+          filter_node(20, "gradient", true, {{"input1", 10}}, "", gradient_keys) +
+          filter_node(30, "blend", true, {{"source", 20}, {"destination", 20}},
+                      float_param("opacitymult", "constantValueFloat1", "1.5") +
+                          float_param("blendingmode", "constantValueInt32", "42") +
+                          float_param("outputsize", "constantValueInt2", "1 1")) +
+          filter_node(40, "levels", true, {{"input1", 30}}, float_param("outputsize", "constantValueInt2", "0 0")) +
+          bridge_node(50, 40, 1000) + bridge_node(60, 10, 1001) + bridge_node(70, 10, 1002) +
+          uniform_node(80, false, "0.1 0.1 0.1 1"),
+      {{1000, "baseColor"}, {1001, "roughness"}, {1002, "roughness"}});
 
   SbsImport s = import_sbs_text(text, {}, "gen.sbs");
   CHECK_FALSE(s.imported);  // blendingmode 42 is not a choice matgraph has
@@ -445,16 +470,17 @@ TEST_CASE("sbs: parameter conversion, gradients, enums, outputs and fallbacks", 
   CHECK(has_line(il.report.substitutions, "node 10", "graph input"));
 
   // An input Substance leaves unconnected is fed (transparent) black; a graph with no importable output is an error.
-  std::string open_input = package(uniform_node(10, true, "1 0 0 1") + filter_node(20, "blend", true, {{"source", 10}}, "") +
-                                       bridge_node(30, 20, 1000),
+  std::string open_input = package(uniform_node(10, true, "1 0 0 1") +
+                                       filter_node(20, "blend", true, {{"source", 10}}, "") + bridge_node(30, 20, 1000),
                                    {{1000, "baseColor"}});
   SbsImport oi = import_sbs_text(open_input, {}, "open.sbs");
   CHECK(oi.imported);
   CHECK(has_line(oi.report.notes, "input 'destination' is not connected"));
   // In a colour blend the empty input is transparent: a blend with no source leaves its destination.
-  std::string no_source = package(uniform_node(10, true, "0.2 0.6 0.3 1") + filter_node(20, "blend", true, {{"destination", 10}}, "") +
-                                      bridge_node(30, 20, 1000),
-                                  {{1000, "baseColor"}});
+  std::string no_source =
+      package(uniform_node(10, true, "0.2 0.6 0.3 1") + filter_node(20, "blend", true, {{"destination", 10}}, "") +
+                  bridge_node(30, 20, 1000),
+              {{1000, "baseColor"}});
   SbsImport ns = import_sbs_text(no_source, {}, "nosource.sbs");
   REQUIRE(ns.imported);
   CHECK(has_line(ns.report.notes, "input 'source' is not connected in the file; fed transparent black"));
@@ -462,9 +488,10 @@ TEST_CASE("sbs: parameter conversion, gradients, enums, outputs and fallbacks", 
   neo.resolution = 16;
   at::Tensor base = Evaluator(ns.graph).evaluate(neo).get("basecolor");
   CHECK(base.narrow(1, 0, 3).mean({0, 2, 3})[1].item<double>() == Approx(0.6).margin(1e-4));
-  CHECK_THROWS_WITH(import_sbs_text(package(uniform_node(10, true, "1 0 0 1") + bridge_node(30, 10, 1000), {{1000, "noSuchUsage"}}),
-                                    lenient(), "none.sbs"),
-                    Catch::Contains("no output that matgraph can import"));
+  CHECK_THROWS_WITH(
+      import_sbs_text(package(uniform_node(10, true, "1 0 0 1") + bridge_node(30, 10, 1000), {{1000, "noSuchUsage"}}),
+                      lenient(), "none.sbs"),
+      Catch::Contains("no output that matgraph can import"));
 }
 
 TEST_CASE("sbs: the corpus parses, and every lenient import validates and evaluates", "[sbs]") {
@@ -504,7 +531,8 @@ TEST_CASE("sbs: the corpus parses, and every lenient import validates and evalua
   for (const auto& [t, c] : missing) top.emplace_back(-c, t);
   std::sort(top.begin(), top.end());
   std::string common;
-  for (std::size_t i = 0; i < top.size() && i < 5; ++i) common += (i ? ", " : "") + top[i].second + " " + std::to_string(-top[i].first);
+  for (std::size_t i = 0; i < top.size() && i < 5; ++i)
+    common += (i ? ", " : "") + top[i].second + " " + std::to_string(-top[i].first);
   WARN("sbs corpus: " << files.size() << " files parse, " << strict << " import strictly, " << lenient_ok
                       << " lenient imports validate and evaluate at 32 px; most missing: " << common);
 }

@@ -1,5 +1,5 @@
-#include <catch2/catch.hpp>
 #include <fmt/format.h>
+#include <catch2/catch.hpp>
 
 #include <cmath>
 #include <filesystem>
@@ -46,7 +46,8 @@ void check_round_trip(const Graph& g, const Vocabulary& v) {
       INFO("node " << a.id << " (" << a.type << ") parameter " << d.name);
       REQUIRE(va.values.size() == vb.values.size());
       for (std::size_t i = 0; i < va.values.size(); ++i) {
-        const int col = d.type == ParamType::FloatArray ? static_cast<int>(i % static_cast<std::size_t>(d.width)) : static_cast<int>(i);
+        const int col = d.type == ParamType::FloatArray ? static_cast<int>(i % static_cast<std::size_t>(d.width))
+                                                        : static_cast<int>(i);
         const Vocabulary::Range r = v.range(t.name, d.name, col);
         const double tol = r.direct ? 0.0 : 0.5 * (r.max - r.min) / v.bins() + 1e-9 * (1.0 + std::abs(va.values[i]));
         CHECK(std::abs(va.values[i] - vb.values[i]) <= (d.type == ParamType::Int && !r.direct ? tol + 0.5 : tol));
@@ -116,7 +117,8 @@ TEST_CASE("quantisation: 128 bins, decoded to bin centres, integers direct where
   CHECK(v.quantize(2.0, r) == 127);
   CHECK(v.quantize(1.0, r) == 64);
   CHECK(v.dequantize(0, r) == Approx(0.5 / 128 * 2.0));
-  for (double x = 0.0; x <= 2.0; x += 0.013) CHECK(std::abs(v.dequantize(v.quantize(x, r), r) - x) <= 1.0 / 128 + 1e-12);
+  for (double x = 0.0; x <= 2.0; x += 0.013)
+    CHECK(std::abs(v.dequantize(v.quantize(x, r), r) - x) <= 1.0 / 128 + 1e-12);
   CHECK(v.quantize(-5.0, r) == 0);  // clamped
   Vocabulary::Range d{3.0, 10.0, true};
   CHECK(v.quantize(7.0, d) == 4);

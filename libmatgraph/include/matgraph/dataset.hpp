@@ -56,9 +56,9 @@ MATGRAPH_API std::string infer_category(const std::string& name);
 
 /// What clean_graph removed.
 struct CleanupStats {
-  int dropped_outputs = 0;      ///< output nodes other than basecolor, normal, roughness, metallic
-  int pruned_nodes = 0;         ///< nodes that fed only dropped outputs (or nothing)
-  int pruned_normal_levels = 0; ///< levels nodes bypassed in the normal branch
+  int dropped_outputs = 0;       ///< output nodes other than basecolor, normal, roughness, metallic
+  int pruned_nodes = 0;          ///< nodes that fed only dropped outputs (or nothing)
+  int pruned_normal_levels = 0;  ///< levels nodes bypassed in the normal branch
 };
 
 /// The seed's reformatting, in place: keeps only the four PBR output nodes, removes back to front
@@ -186,24 +186,24 @@ constexpr int kDatasetFormatVersion = 1;
 /// Progress of a build: work units are base graphs.
 struct DatasetProgress {
   std::int64_t units_done = 0, units_total = 0;
-  std::int64_t samples = 0;          ///< kept so far
+  std::int64_t samples = 0;  ///< kept so far
   std::int64_t variations_done = 0, variations_total = 0;
   double elapsed_s = 0.0;
 };
 
 /// Settings of build_dataset.
 struct DatasetOptions {
-  std::vector<std::string> sources;  ///< folders or files of .sbs / .json graphs
-  std::string out;                   ///< the dataset folder (created; resumed if it holds the same build)
-  int variations = 100;              ///< parameter sets per split graph (the first is the graph's own)
-  int resolution = 256;              ///< evaluation and render resolution
-  int image_resolution = 64;         ///< stored render size
-  int jobs = 1;                      ///< worker threads (each with one intra-op thread when > 1)
+  std::vector<std::string> sources;      ///< folders or files of .sbs / .json graphs
+  std::string out;                       ///< the dataset folder (created; resumed if it holds the same build)
+  int variations = 100;                  ///< parameter sets per split graph (the first is the graph's own)
+  int resolution = 256;                  ///< evaluation and render resolution
+  int image_resolution = 64;             ///< stored render size
+  int jobs = 1;                          ///< worker threads (each with one intra-op thread when > 1)
   int shard_index = 0, shard_count = 1;  ///< build only the units i, i + N, i + 2N, ...
   std::uint64_t seed = 0;
-  double val_fraction = 0.1;         ///< share of topologies held out for validation
-  double dedup_threshold = 0.01;     ///< mean squared map difference below which a sample is a duplicate
-  int batch = 8;                     ///< variations evaluated together
+  double val_fraction = 0.1;      ///< share of topologies held out for validation
+  double dedup_threshold = 0.01;  ///< mean squared map difference below which a sample is a duplicate
+  int batch = 8;                  ///< variations evaluated together
   /// Give each batch of variations (all but the graph's own) a fresh random-seed offset
   /// (offset_seeds): new noise realisations while the batch still evaluates as one.
   bool vary_seeds = true;
@@ -240,7 +240,7 @@ MATGRAPH_API DatasetCounts merge_datasets(const std::vector<std::string>& shards
 
 /// One stored sample.
 struct DatasetSample {
-  std::string id;           ///< "<base_id>/<variation>"
+  std::string id;                                             ///< "<base_id>/<variation>"
   std::string base_id, topology_id, split, caption, variant;  ///< variant: the switch choices
   int variation = 0;
   Graph graph;

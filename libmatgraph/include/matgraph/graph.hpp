@@ -34,10 +34,10 @@ enum class SlotAccept {
 
 /// How the kind of an output slot is decided.
 enum class OutputKindRule {
-  Gray,         ///< always grayscale
-  Color,        ///< always colour
-  FollowInputs, ///< colour if any connected `Any` input is colour, else grayscale
-  ColorSwitch,  ///< colour if the node's bool parameter `colorswitch` is true
+  Gray,          ///< always grayscale
+  Color,         ///< always colour
+  FollowInputs,  ///< colour if any connected `Any` input is colour, else grayscale
+  ColorSwitch,   ///< colour if the node's bool parameter `colorswitch` is true
 };
 
 /// An input slot of a node type.
@@ -86,7 +86,9 @@ struct ParamDef {
   /// Other identifiers the same parameter has in other Substance versions (importers map them to
   /// `name`; graphs always store `name`).
   std::vector<std::string> aliases;
-  bool continuous() const { return type == ParamType::Float || type == ParamType::FloatVec || type == ParamType::FloatArray; }
+  bool continuous() const {
+    return type == ParamType::Float || type == ParamType::FloatVec || type == ParamType::FloatArray;
+  }
   double column_min(int c) const { return min_per_column.empty() ? min : min_per_column.at(c); }
   double column_max(int c) const { return max_per_column.empty() ? max : max_per_column.at(c); }
 };

@@ -14,7 +14,7 @@ namespace matgraph {
 
 /// Sample format of a written file.
 enum class PixelFormat {
-  Auto,     ///< by extension: 8-bit for PNG/JPEG/TIFF, 32-bit float for EXR
+  Auto,  ///< by extension: 8-bit for PNG/JPEG/TIFF, 32-bit float for EXR
   UInt8,
   UInt16,   ///< PNG, TIFF
   Half,     ///< EXR
@@ -40,8 +40,8 @@ struct SheetTile {
 /// The tile rectangles of a contact sheet of `count` tiles of side `tile_size` (the largest image's
 /// height), `columns` per row, `gap` pixels apart, with or without labels: the layout contact_sheet
 /// draws, so that a caller can record which tile shows what. Error if count or tile_size < 1.
-MATGRAPH_API std::vector<SheetTile> contact_sheet_layout(std::int64_t count, std::int64_t tile_size, int columns, int gap,
-                                                         bool labelled);
+MATGRAPH_API std::vector<SheetTile> contact_sheet_layout(std::int64_t count, std::int64_t tile_size, int columns,
+                                                         int gap, bool labelled);
 
 /// Tiles images (B x C x H x W, C = 1 or 3) into one 3 x H' x W' contact sheet, `columns` per row.
 /// With labels (one per image), each tile gets its label written below it (DejaVu Sans from
@@ -49,7 +49,8 @@ MATGRAPH_API std::vector<SheetTile> contact_sheet_layout(std::int64_t count, std
 /// out and a warning is logged). Tiles are as large as the largest image; `layout`, if given, receives
 /// where each image's tile is (contact_sheet_layout), for a results file that says which tile shows what.
 MATGRAPH_API at::Tensor contact_sheet(const std::vector<at::Tensor>& images, int columns, int gap = 4,
-                                      const std::vector<std::string>& labels = {}, std::vector<SheetTile>* layout = nullptr);
+                                      const std::vector<std::string>& labels = {},
+                                      std::vector<SheetTile>* layout = nullptr);
 
 /// Writes a material to `dir` (created if needed): basecolor, normal, roughness, metallic (defaults
 /// where missing), height where present, and `render` if defined, as NAME.EXT; batch item `index`.
@@ -106,7 +107,7 @@ MATGRAPH_API at::Tensor line_plot(const std::vector<PlotSeries>& series, const s
 /// Draws one horizontal bar per (label, value) into a 3 x H x W picture (H grows with the number of
 /// bars: 18 px each), the value written after each bar: node-type frequencies, histograms.
 /// Error if a value is negative or not finite, or there are more than 400 bars.
-MATGRAPH_API at::Tensor bar_chart(const std::vector<std::pair<std::string, double>>& bars, const std::string& title = "",
-                                  int width = 720);
+MATGRAPH_API at::Tensor bar_chart(const std::vector<std::pair<std::string, double>>& bars,
+                                  const std::string& title = "", int width = 720);
 
 }  // namespace matgraph

@@ -36,12 +36,12 @@ struct ModelConfig {
   TransformerSize nodes{40, 2, 4};
   TransformerSize edges{48, 2, 4};
   TransformerSize params{96, 4, 4};
-  int slot_encoder_layers = 2;   ///< non-causal layers over the slot list (edge model)
-  int node_encoder_layers = 2;   ///< non-causal layers over S_n (parameter model)
-  int gcn_layers = 6;            ///< residual GCN layers over the edges (parameter model)
+  int slot_encoder_layers = 2;  ///< non-causal layers over the slot list (edge model)
+  int node_encoder_layers = 2;  ///< non-causal layers over S_n (parameter model)
+  int gcn_layers = 6;           ///< residual GCN layers over the edges (parameter model)
   int max_nodes = 80, max_edges = 200, max_slots = 210;
   int max_depth = 80;
-  int max_param_tokens = 1280;   ///< longer parameter sequences are left out of training
+  int max_param_tokens = 1280;     ///< longer parameter sequences are left out of training
   double condition_dropout = 0.1;  ///< share of training samples given the "no condition" vector
 };
 
@@ -66,7 +66,7 @@ struct EdgeStepInput {
   std::vector<int> slot;  ///< the slot-list index just emitted (0 = start)
 };
 struct ParamStepInput {
-  std::vector<int> token;  ///< the token just emitted
+  std::vector<int> token;                                         ///< the token just emitted
   std::vector<int> next_key, next_vector, next_array, next_node;  ///< next_node: node index + 1 (0: none)
 };
 
@@ -190,9 +190,9 @@ struct TrainOptions {
   std::vector<ModelPart> parts = {ModelPart::Nodes, ModelPart::Edges, ModelPart::Params};
   int epochs = 4;
   int batch = 64;
-  double lr = 1e-3;          ///< AdamW peak learning rate (warm-up, then cosine decay to 10 %)
+  double lr = 1e-3;  ///< AdamW peak learning rate (warm-up, then cosine decay to 10 %)
   double weight_decay = 0.01;
-  double clip = 1.0;         ///< gradient norm clip
+  double clip = 1.0;  ///< gradient norm clip
   /// Learning-rate multiplier of the condition MLPs ("*.cond.*" tensors), so that fine-tuning can
   /// strengthen how much a part reads the prompt without disturbing the rest.
   double condition_lr_scale = 1.0;
@@ -204,16 +204,16 @@ struct TrainOptions {
   /// (validation is on unseen topologies); false, the latest (for fine-tuning runs judged by
   /// sampling quality rather than by that loss). The log records both losses either way.
   bool keep_best = true;
-  bool resume = false;       ///< continue the run saved in out/train_state
+  bool resume = false;           ///< continue the run saved in out/train_state
   std::int64_t max_samples = 0;  ///< use at most this many training samples (0: all)
   /// Stop each part after this many optimiser steps (0: run every epoch), validating and saving
   /// there; the learning-rate schedule still spans all epochs, so a capped run is the start of
   /// the full one (a time budget).
   std::int64_t max_steps = 0;
   std::uint64_t seed = 0;
-  int threads = 0;           ///< intra-op threads for this call, restored after (0: keep the caller's set_num_threads setting)
-  ModelConfig config;        ///< sizes of a new model (ignored when `out` already holds one)
-  std::string command;       ///< recorded in config.json (how it was trained)
+  int threads = 0;  ///< intra-op threads for this call, restored after (0: keep the caller's set_num_threads setting)
+  ModelConfig config;   ///< sizes of a new model (ignored when `out` already holds one)
+  std::string command;  ///< recorded in config.json (how it was trained)
   /// Data-parallel hook: called with every gradient after backward, before clipping; an
   /// implementation averages them across processes in place. Unset: one process.
   std::function<void(std::vector<at::Tensor>& grads)> all_reduce;

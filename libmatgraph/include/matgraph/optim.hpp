@@ -19,21 +19,21 @@ namespace matgraph {
 
 /// Where an optimisation stands; passed to OptimizeOptions::progress after every step.
 struct OptimizeProgress {
-  int step = 0;             ///< steps done (1-based after the first)
-  int steps = 0;            ///< steps planned
-  double loss = 0.0;        ///< loss of this step
-  double best_loss = 0.0;   ///< lowest loss so far
+  int step = 0;            ///< steps done (1-based after the first)
+  int steps = 0;           ///< steps planned
+  double loss = 0.0;       ///< loss of this step
+  double best_loss = 0.0;  ///< lowest loss so far
   double learning_rate = 0.0;
   double elapsed_s = 0.0;
 };
 
 /// Optimisation settings.
 struct OptimizeOptions {
-  int steps = 300;                 ///< gradient steps at most (all phases together)
-  int resolution = 256;            ///< evaluation and render size (power of two, 16..4096)
-  double learning_rate = 0.01;     ///< Adam step in the normalised space; cosine decay to 10 % of it
-  std::string loss = "default";    ///< a make_loss name
-  LossOptions loss_options;        ///< VGG weights and the loss seed
+  int steps = 300;               ///< gradient steps at most (all phases together)
+  int resolution = 256;          ///< evaluation and render size (power of two, 16..4096)
+  double learning_rate = 0.01;   ///< Adam step in the normalised space; cosine decay to 10 % of it
+  std::string loss = "default";  ///< a make_loss name
+  LossOptions loss_options;      ///< VGG weights and the loss seed
   /// Stops when the smoothed loss has not improved by `min_improvement` (relative) for this many
   /// steps; 0 disables early stopping.
   int patience = 60;
@@ -41,13 +41,13 @@ struct OptimizeOptions {
   /// Discrete search rounds between gradient phases (the steps split into rounds + 1 phases); each
   /// round tries new random seeds and neighbouring tiling counts and keeps what lowers the loss.
   int search_rounds = 0;
-  int search_candidates = 4;       ///< candidate values per searched parameter and round
+  int search_candidates = 4;  ///< candidate values per searched parameter and round
   /// Discrete parameters the search may change ("node/param"); empty: every node's randomseed and
   /// integer parameters named like tiling counts (tiling, amount, count, number, ...).
   std::vector<std::string> search_parameters;
   /// Parameters ("node/param") left unchanged by gradient descent; every other continuous one moves.
   std::vector<std::string> frozen;
-  std::int64_t seed = 0;           ///< seeds the search and the loss
+  std::int64_t seed = 0;                   ///< seeds the search and the loss
   std::optional<std::int64_t> graph_seed;  ///< evaluation seed override (EvalOptions::seed)
   RenderOptions render;
   /// Called after every step; returning false stops the optimisation (the best result so far is kept).
@@ -56,14 +56,14 @@ struct OptimizeOptions {
 
 /// What an optimisation produced.
 struct OptimizeResult {
-  Graph graph;                       ///< the input graph with the best parameters found
-  std::vector<double> losses;        ///< the loss of every step
-  double initial_loss = 0.0;         ///< loss of the input graph
-  double best_loss = 0.0;            ///< loss of `graph` (its step's, or a search's evaluation)
+  Graph graph;                 ///< the input graph with the best parameters found
+  std::vector<double> losses;  ///< the loss of every step
+  double initial_loss = 0.0;   ///< loss of the input graph
+  double best_loss = 0.0;      ///< loss of `graph` (its step's, or a search's evaluation)
   int best_step = 0;
-  int steps = 0;                     ///< gradient steps run
-  bool early_stopped = false;        ///< stopped by patience
-  bool cancelled = false;            ///< stopped by the progress callback
+  int steps = 0;                        ///< gradient steps run
+  bool early_stopped = false;           ///< stopped by patience
+  bool cancelled = false;               ///< stopped by the progress callback
   std::vector<std::string> parameters;  ///< the continuous parameters optimised ("node/param")
   std::vector<std::string> search_log;  ///< accepted discrete changes, "node/param: old -> new (loss)"
   double seconds = 0.0;
@@ -84,7 +84,8 @@ MATGRAPH_API OptimizeResult optimize(const Graph& graph, const at::Tensor& targe
 /// offsets), clamped to the range; deterministic for a seed. For
 /// parameter-recovery experiments: optimise the perturbed graph back towards the original's render.
 MATGRAPH_API Graph perturb_parameters(const Graph& graph, double amount, std::int64_t seed = 0,
-                                      const std::vector<std::string>& frozen = {}, const Registry& reg = Registry::global());
+                                      const std::vector<std::string>& frozen = {},
+                                      const Registry& reg = Registry::global());
 
 /// The mean absolute difference of two graphs' continuous parameters in the normalised [0, 1] space
 /// (each element relative to its range); graphs must have the same nodes. EvalError otherwise.

@@ -10,8 +10,8 @@ namespace matgraph {
 
 /// Which shading model the render uses.
 enum class ShadingModel {
-  ColocatedGGX,   ///< the anchors' simplified GGX (Fresnel = f0, geometry term x^2)
-  CookTorrance,   ///< GGX with Schlick Fresnel and Smith geometry
+  ColocatedGGX,  ///< the anchors' simplified GGX (Fresnel = f0, geometry term x^2)
+  CookTorrance,  ///< GGX with Schlick Fresnel and Smith geometry
 };
 
 /// Normal map convention of the input normal map.

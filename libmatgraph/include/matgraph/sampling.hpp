@@ -24,8 +24,8 @@ namespace matgraph {
 /// a validity rule is an error.
 struct GraphPrefix {
   std::vector<int> node_types, node_depths;  ///< same length
-  std::vector<int> edges;                   ///< slot-list pointers (in, out, in, out, ..., [1 = stop])
-  std::vector<int> params;                  ///< parameter tokens
+  std::vector<int> edges;                    ///< slot-list pointers (in, out, in, out, ..., [1 = stop])
+  std::vector<int> params;                   ///< parameter tokens
 };
 
 /// What prefix_of keeps of a graph: its node sequence (edges and parameters are sampled), its
@@ -47,7 +47,7 @@ struct SampleTimings {
 struct SampleOptions {
   int count = 30;
   std::uint64_t seed = 0;
-  double top_p = 0.9;        ///< nucleus: keep the most likely tokens up to this probability
+  double top_p = 0.9;  ///< nucleus: keep the most likely tokens up to this probability
   double temperature = 1.0;
   /// Classifier-free guidance weight w of the structure (node and edge) stages, with a condition:
   /// every step's logits are unconditional + w x (conditional - unconditional), so w > 1 follows
@@ -56,7 +56,7 @@ struct SampleOptions {
   double guidance = 1.0;
   /// The same for the parameter stage, where it doubles the cost; negative: `guidance`.
   double param_guidance = 1.0;
-  int batch = 32;            ///< samples decoded together
+  int batch = 32;  ///< samples decoded together
   /// One prefix for every sample, or one per sample (count entries); empty: none.
   std::vector<GraphPrefix> prefixes;
   /// When set, receives the time of each stage.
@@ -68,9 +68,9 @@ struct SampleOptions {
 struct SampledGraph {
   bool ok = false;
   std::string error;
-  Graph graph;                 ///< nodes "n<index>_<type>", unconnected nodes removed
-  GraphSequences sequences;    ///< of the final graph (after the removal)
-  int removed_nodes = 0;       ///< nodes that reached no output
+  Graph graph;               ///< nodes "n<index>_<type>", unconnected nodes removed
+  GraphSequences sequences;  ///< of the final graph (after the removal)
+  int removed_nodes = 0;     ///< nodes that reached no output
 };
 
 /// Samples `count` graphs; the same seed gives the same graphs on every machine and for every
@@ -86,18 +86,18 @@ MATGRAPH_API std::string check_generated(const Graph& g, int resolution = 128, M
 
 /// Settings of generate().
 struct GenerateOptions {
-  int count = 30;               ///< materials returned
+  int count = 30;  ///< materials returned
   /// Usable graphs ranked to choose the `count` closest from (0: 2 x count with a prompt, count
   /// without one). More candidates, closer results, more time.
   int candidates = 0;
-  int max_attempts = 0;         ///< graphs sampled at most (0: 3 x candidates)
+  int max_attempts = 0;  ///< graphs sampled at most (0: 3 x candidates)
   std::uint64_t seed = 0;
   double top_p = 0.9;
   double guidance = 1.0;        ///< classifier-free guidance with a prompt (SampleOptions::guidance)
   double param_guidance = 1.0;  ///< SampleOptions::param_guidance
   int batch = 32;
-  int resolution = 256;         ///< of the returned maps and renders
-  int rank_resolution = 128;    ///< of the check and of the renders compared with the prompt
+  int resolution = 256;       ///< of the returned maps and renders
+  int rank_resolution = 128;  ///< of the check and of the renders compared with the prompt
   /// Called after each sampled batch with (usable so far, sampled so far); false stops early.
   std::function<bool(int valid, int sampled)> progress;
 };
@@ -112,9 +112,9 @@ struct GeneratedMaterial {
 };
 
 struct GenerateResult {
-  std::vector<GeneratedMaterial> materials;  ///< closest to the prompt first (sampling order without one)
+  std::vector<GeneratedMaterial> materials;      ///< closest to the prompt first (sampling order without one)
   int sampled = 0, invalid = 0, candidates = 0;  ///< candidates: usable graphs ranked
-  std::vector<std::string> invalid_reasons;  ///< one per invalid sample
+  std::vector<std::string> invalid_reasons;      ///< one per invalid sample
   double sample_seconds = 0.0, evaluate_seconds = 0.0;
 };
 

@@ -41,7 +41,7 @@ struct SbsImportReport {
 
 /// The result of an import.
 struct SbsImport {
-  Graph graph;            ///< valid (matgraph::validate passes) when `imported`
+  Graph graph;  ///< valid (matgraph::validate passes) when `imported`
   SbsImportReport report;
   bool imported = false;  ///< strict: report.complete(); lenient: always true once parsed
 };

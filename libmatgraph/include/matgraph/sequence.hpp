@@ -75,21 +75,21 @@ struct NodeSequence {
 
 /// One entry of the slot list the edge pointers point into.
 struct SlotEntry {
-  int type = -1;     ///< node-type id (the node token for start / stop entries)
-  int node = -1;     ///< index of the node in the node sequence (0 = first node; -1 for start / stop)
+  int type = -1;  ///< node-type id (the node token for start / stop entries)
+  int node = -1;  ///< index of the node in the node sequence (0 = first node; -1 for start / stop)
   int depth = 0;
-  int slot_id = 0;   ///< output slots 0.., input slots max_outputs() + index
+  int slot_id = 0;  ///< output slots 0.., input slots max_outputs() + index
   bool is_input = false;
-  int slot = 0;      ///< the slot's index within its node's inputs or outputs
+  int slot = 0;  ///< the slot's index within its node's inputs or outputs
 };
 
 /// The parameter sequence S_p with its auxiliary sequences, all of one length.
 struct ParamSequence {
-  std::vector<int> tokens;       ///< start, then per node: separator, its values; stop
-  std::vector<int> param_ids;    ///< index of the parameter in its type's name-sorted list (-1 for specials)
-  std::vector<int> vector_index; ///< element within a vector / record
-  std::vector<int> array_index;  ///< record index within an array
-  std::vector<int> node_index;   ///< node the token belongs to (-1 for start / stop)
+  std::vector<int> tokens;        ///< start, then per node: separator, its values; stop
+  std::vector<int> param_ids;     ///< index of the parameter in its type's name-sorted list (-1 for specials)
+  std::vector<int> vector_index;  ///< element within a vector / record
+  std::vector<int> array_index;   ///< record index within an array
+  std::vector<int> node_index;    ///< node the token belongs to (-1 for start / stop)
   std::vector<int> positions;
 };
 

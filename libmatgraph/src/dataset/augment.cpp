@@ -14,9 +14,7 @@ std::string stat_key(const std::string& type, const std::string& param, int elem
   return fmt::format("{}/{}/{}", type, param, element);
 }
 
-bool augmentable(const ParamDef& d) {
-  return d.name != "randomseed" && (d.continuous() || d.type == ParamType::Int);
-}
+bool augmentable(const ParamDef& d) { return d.name != "randomseed" && (d.continuous() || d.type == ParamType::Int); }
 
 }  // namespace
 
@@ -72,7 +70,8 @@ ParamStatistics ParamStatistics::from_json(const std::string& text) {
   for (const auto& [k, v] : j.items()) {
     if (!v.is_array() || v.size() != 3 || !v[0].is_number_integer() || !v[1].is_number() || !v[2].is_number() ||
         std::count(k.begin(), k.end(), '/') != 2)
-      throw ParseError(fmt::format("parameter statistics: entry '{}' is not \"type/param/element\": [count, mean, std]", k));
+      throw ParseError(
+          fmt::format("parameter statistics: entry '{}' is not \"type/param/element\": [count, mean, std]", k));
     Acc a;
     a.n = v[0].get<std::int64_t>();
     const double mean = v[1].get<double>(), sd = v[2].get<double>();
@@ -104,10 +103,8 @@ Graph augment(const Graph& g, const ParamStatistics& stats, const AugmentOptions
         const double x = v.values[i];
         auto e = stats.find(t->name, d.name, col);
         double y;
-        if (e && e->count >= opts.min_count && e->std > 0.0)
-          y = x + beta * e->std * rng.normal();
-        else
-          y = x * (1.0 + alpha * (2.0 * rng.uniform() - 1.0));
+        if (e && e->count >= opts.min_count && e->std > 0.0) y = x + beta * e->std * rng.normal();
+        else y = x * (1.0 + alpha * (2.0 * rng.uniform() - 1.0));
         const double lo = d.min_per_column.empty() ? d.min : d.column_min(col);
         const double hi = d.max_per_column.empty() ? d.max : d.column_max(col);
         y = std::clamp(y, lo, hi);
@@ -130,7 +127,8 @@ Graph offset_seeds(const Graph& g, std::int64_t offset, const Registry& reg) {
     if (!d || d->type != ParamType::Int) continue;
     ParamValue v = n.param(*t, d->name);
     const double span = d->max - d->min + 1.0;
-    for (double& x : v.values) x = d->min + std::fmod(std::fmod(x - d->min + static_cast<double>(offset), span) + span, span);
+    for (double& x : v.values)
+      x = d->min + std::fmod(std::fmod(x - d->min + static_cast<double>(offset), span) + span, span);
     n.params[d->name] = v;
   }
   return out;

@@ -3,8 +3,8 @@
 // evaluate, render, de-duplicate, encode, caption, write a part), in worker threads.
 #include <ATen/ATen.h>
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <atomic>
@@ -28,7 +28,6 @@ namespace fs = std::filesystem;
 using json = nlohmann::ordered_json;
 
 namespace dataset_detail {
-
 
 std::string part_stem(std::int64_t unit, const std::string& base_id) {
   std::string safe;
@@ -70,15 +69,18 @@ bool power_of_two(int v) { return v > 0 && (v & (v - 1)) == 0; }
 void check_options(const DatasetOptions& o) {
   if (o.sources.empty()) throw Error("dataset build: no sources (give folders or files of .sbs / .json graphs)");
   if (o.out.empty()) throw Error("dataset build: no output folder");
-  if (o.variations < 1 || o.variations > 100000) throw Error(fmt::format("dataset build: variations {} outside 1..100000", o.variations));
+  if (o.variations < 1 || o.variations > 100000)
+    throw Error(fmt::format("dataset build: variations {} outside 1..100000", o.variations));
   if (!power_of_two(o.resolution) || o.resolution < 16 || o.resolution > 4096)
     throw Error(fmt::format("dataset build: resolution {} is not a power of two in 16..4096", o.resolution));
   if (!power_of_two(o.image_resolution) || o.image_resolution < 8 || o.image_resolution > o.resolution)
-    throw Error(fmt::format("dataset build: image resolution {} is not a power of two in 8..{}", o.image_resolution, o.resolution));
+    throw Error(fmt::format("dataset build: image resolution {} is not a power of two in 8..{}", o.image_resolution,
+                            o.resolution));
   if (o.jobs < 1 || o.jobs > 256) throw Error(fmt::format("dataset build: jobs {} outside 1..256", o.jobs));
   if (o.shard_count < 1 || o.shard_index < 0 || o.shard_index >= o.shard_count)
     throw Error(fmt::format("dataset build: shard {}/{} is not i/N with 0 <= i < N", o.shard_index, o.shard_count));
-  if (!(o.val_fraction >= 0.0 && o.val_fraction < 1.0)) throw Error(fmt::format("dataset build: val fraction {} outside [0, 1)", o.val_fraction));
+  if (!(o.val_fraction >= 0.0 && o.val_fraction < 1.0))
+    throw Error(fmt::format("dataset build: val fraction {} outside [0, 1)", o.val_fraction));
   if (!(o.dedup_threshold >= 0.0)) throw Error("dataset build: the de-duplication threshold must be >= 0");
   if (o.batch < 1 || o.batch > 1024) throw Error(fmt::format("dataset build: batch {} outside 1..1024", o.batch));
 }
@@ -128,7 +130,8 @@ std::vector<Prepared> prepare_base(const DatasetOptions& o, BaseGraph& b, Plan& 
 }
 
 // Holds out whole topologies: sorted by a seeded hash, the first val_fraction of them.
-std::set<std::string> validation_topologies(const DatasetOptions& o, const std::vector<std::vector<Prepared>>& per_base, Plan& p) {
+std::set<std::string> validation_topologies(const DatasetOptions& o, const std::vector<std::vector<Prepared>>& per_base,
+                                            Plan& p) {
   std::set<std::string> topo;
   for (const auto& v : per_base)
     for (const auto& pr : v) topo.insert(pr.topology);
@@ -193,9 +196,12 @@ json settings_of(const DatasetOptions& o, const Plan& p, const Encoder& enc) {
   s["lenient_sbs"] = o.lenient_sbs;
   s["encoder"] = {{"name", enc.name()}, {"dim", enc.dim()}};
   s["split"] = {{"min_combinations", o.split.min_combinations}, {"max_exhaustive", o.split.max_exhaustive}};
-  s["limits"] = {{"max_nodes", o.limits.max_nodes}, {"max_edges", o.limits.max_edges}, {"max_slots", o.limits.max_slots}};
-  s["augment"] = {{"alpha_float", o.augment.alpha_float}, {"beta_float", o.augment.beta_float},
-                  {"alpha_int", o.augment.alpha_int},     {"beta_int", o.augment.beta_int},
+  s["limits"] = {
+      {"max_nodes", o.limits.max_nodes}, {"max_edges", o.limits.max_edges}, {"max_slots", o.limits.max_slots}};
+  s["augment"] = {{"alpha_float", o.augment.alpha_float},
+                  {"beta_float", o.augment.beta_float},
+                  {"alpha_int", o.augment.alpha_int},
+                  {"beta_int", o.augment.beta_int},
                   {"min_count", o.augment.min_count}};
   s["vary_seeds"] = o.vary_seeds;
   // What the sources held: a change in any graph makes it a different build.
@@ -242,8 +248,13 @@ struct UnitResult {
 };
 
 // A part's counts, in the order its summary lists them.
-constexpr const char* kUnitCounts[] = {"split graphs rendered", "split duplicates", "variations rendered", "dropped non-finite",
-                                       "dropped degenerate", "dropped duplicates", "kept"};
+constexpr const char* kUnitCounts[] = {"split graphs rendered",
+                                       "split duplicates",
+                                       "variations rendered",
+                                       "dropped non-finite",
+                                       "dropped degenerate",
+                                       "dropped duplicates",
+                                       "kept"};
 
 // What a unit collects while its graphs are built.
 struct UnitState {
@@ -311,12 +322,15 @@ class UnitBuilder {
   std::vector<Graph> variations(const Prepared& pr, std::size_t k, int start, int n, std::uint64_t unit_seed) const {
     // One random-seed offset per batch (the graph's own values keep theirs).
     const std::int64_t offset =
-        o_.vary_seeds ? static_cast<std::int64_t>(mix(unit_seed, mix(k + 1, 0xB47C400ull + static_cast<std::uint64_t>(start))) % 1000000) : 0;
+        o_.vary_seeds ? static_cast<std::int64_t>(
+                            mix(unit_seed, mix(k + 1, 0xB47C400ull + static_cast<std::uint64_t>(start))) % 1000000)
+                      : 0;
     std::vector<Graph> vars;
     for (int i = 0; i < n; ++i) {
       const int v = start + i;
       vars.push_back(v == 0 ? pr.graph
-                            : offset_seeds(augment(pr.graph, p_.stats, o_.augment, mix(unit_seed, mix(k + 1, static_cast<std::uint64_t>(v)))),
+                            : offset_seeds(augment(pr.graph, p_.stats, o_.augment,
+                                                   mix(unit_seed, mix(k + 1, static_cast<std::uint64_t>(v)))),
                                            offset));
     }
     return vars;
@@ -324,7 +338,8 @@ class UnitBuilder {
 
   // The batch indices to keep: finite, not degenerate, not a duplicate. Sets split_dup (and stops)
   // when the split graph itself duplicates an earlier split graph.
-  std::vector<std::int64_t> select(const Maps& maps, const at::Tensor& img, int start, int n, UnitState& s, bool& split_dup) const {
+  std::vector<std::int64_t> select(const Maps& maps, const at::Tensor& img, int start, int n, UnitState& s,
+                                   bool& split_dup) const {
     at::Tensor feat = at::cat({maps.basecolor, maps.normal, maps.roughness, maps.metallic}, 1).to(at::kFloat);
     // Maps compared at the build resolution (area-averaged down to 128 px at most, for memory).
     const std::int64_t dr = std::min<std::int64_t>(o_.resolution, 128);
@@ -361,8 +376,8 @@ class UnitBuilder {
   }
 
   // Encodes and captions the kept samples of a batch into the unit's lists; returns how many.
-  std::int64_t store(const Unit& u, std::size_t k, const std::vector<Graph>& vars, const Maps& maps, const at::Tensor& img,
-                     int start, const std::vector<std::int64_t>& keep, UnitState& s) const {
+  std::int64_t store(const Unit& u, std::size_t k, const std::vector<Graph>& vars, const Maps& maps,
+                     const at::Tensor& img, int start, const std::vector<std::int64_t>& keep, UnitState& s) const {
     const Prepared& pr = u.graphs[k];
     at::Tensor idx = at::tensor(keep, at::kLong);
     at::Tensor kimg = img.index_select(0, idx).to(at::kFloat);
@@ -418,7 +433,8 @@ class UnitBuilder {
     for (const auto& l : lines) text += l.dump() + "\n";
     write_text_atomic(stem + ".jsonl", text);
     if (!lines.empty())
-      write_safetensors(stem + ".safetensors", {{"condition", at::cat(conds, 0).contiguous()}, {"image", at::cat(imgs, 0).contiguous()}},
+      write_safetensors(stem + ".safetensors",
+                        {{"condition", at::cat(conds, 0).contiguous()}, {"image", at::cat(imgs, 0).contiguous()}},
                         {{"format", "matgraph.dataset.part"}});
     res.samples = static_cast<std::int64_t>(lines.size());
     res.val = static_cast<std::int64_t>(s.lines_val.size());
@@ -456,7 +472,7 @@ class UnitBuilder {
 
   static bool degenerate(const Maps& m, const at::Tensor& img, int i) {
     at::Tensor r = img.narrow(0, i, 1);
-    if (r.max().item<double>() < 0.02) return true;                      // an all-black render
+    if (r.max().item<double>() < 0.02) return true;                            // an all-black render
     if (m.basecolor.narrow(0, i, 1).max().item<double>() < 0.01) return true;  // black albedo
     for (const at::Tensor& t : {m.basecolor, m.normal, m.roughness, m.metallic}) {
       at::Tensor x = t.narrow(0, i, 1).flatten(2);
@@ -573,7 +589,8 @@ void claim_folder(const DatasetOptions& opts, const json& settings, const std::s
           what = "setting '" + k + "'";
           break;
         }
-      throw Error(fmt::format("'{}' holds a different dataset build ({} differs); use another folder or delete it", opts.out, what));
+      throw Error(fmt::format("'{}' holds a different dataset build ({} differs); use another folder or delete it",
+                              opts.out, what));
     }
   } else if (fs::exists(out / kManifest)) {
     throw Error(fmt::format("'{}' holds a merged dataset; build into another folder", opts.out));
@@ -619,8 +636,8 @@ Shard scan_shard(const DatasetOptions& opts, const Plan& plan, const std::string
 
 // Builds the units still to do on opts.jobs workers, adding their parts to shard.done; stops early
 // when the progress callback says so.
-void build_units(const DatasetOptions& opts, const Plan& plan, const Encoder& enc, const std::string& hash, Shard& shard,
-                 std::chrono::steady_clock::time_point t0) {
+void build_units(const DatasetOptions& opts, const Plan& plan, const Encoder& enc, const std::string& hash,
+                 Shard& shard, std::chrono::steady_clock::time_point t0) {
   DatasetProgress prog;
   prog.units_total = shard.units;
   prog.units_done = static_cast<std::int64_t>(shard.done.size());
@@ -669,7 +686,8 @@ DatasetCounts build_dataset(const DatasetOptions& opts) {
   check_options(opts);
   auto enc = make_encoder(opts.encoder);
   Plan plan = prepare(opts);
-  if (plan.units.empty()) throw Error("dataset build: no usable base graph in the sources (see the problems listed in the log)");
+  if (plan.units.empty())
+    throw Error("dataset build: no usable base graph in the sources (see the problems listed in the log)");
   const json settings = settings_of(opts, plan, *enc);
   const std::string hash = fmt::format("{:016x}", fnv1a(settings.dump()));
   const json build = build_record(opts, plan, settings, hash);

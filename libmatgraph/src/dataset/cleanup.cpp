@@ -86,7 +86,8 @@ CleanupStats clean_graph(Graph& g, const Registry& reg) {
   st.dropped_outputs = static_cast<int>(drop.size());
   bool any = false;
   for (const Node& n : work.nodes()) any = any || is_pbr_usage(usage_of(n, reg));
-  if (!any) throw ValidationError(fmt::format("graph '{}' has no basecolor, normal, roughness or metallic output", g.name));
+  if (!any)
+    throw ValidationError(fmt::format("graph '{}' has no basecolor, normal, roughness or metallic output", g.name));
   st.pruned_nodes = prune_unreachable(work, reg);
 
   // Levels that only shape the normal map: connect their input straight to their consumers.

@@ -52,8 +52,8 @@ std::string part_stem(std::int64_t unit, const std::string& base_id);
 
 namespace matgraph::dataset_detail {
 /// The manifest of a build (build.json content) and its finished parts' summaries.
-nlohmann::ordered_json make_manifest(const nlohmann::ordered_json& build, const std::vector<nlohmann::ordered_json>& parts,
-                                     bool complete);
+nlohmann::ordered_json make_manifest(const nlohmann::ordered_json& build,
+                                     const std::vector<nlohmann::ordered_json>& parts, bool complete);
 /// Fills the step counts, samples, train and val of `res` from a manifest.
 void read_counts(const nlohmann::ordered_json& manifest, DatasetCounts& res);
 /// A JSON file; IoError / ParseError naming it.

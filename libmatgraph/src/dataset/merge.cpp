@@ -34,20 +34,24 @@ DatasetCounts merge_datasets(const std::vector<std::string>& shards, const std::
           what = "setting '" + k + "'";
           break;
         }
-      throw Error(fmt::format("dataset merge: '{}' was built with other settings than '{}' ({} differs)", s, shards.front(), what));
+      throw Error(fmt::format("dataset merge: '{}' was built with other settings than '{}' ({} differs)", s,
+                              shards.front(), what));
     }
     const std::int64_t n = b["shard"]["count"].get<std::int64_t>(), i = b["shard"]["index"].get<std::int64_t>();
     if (n != first["shard"]["count"].get<std::int64_t>())
-      throw Error(fmt::format("dataset merge: '{}' is shard {}/{}, the others are of {}", s, i, n, first["shard"]["count"].get<std::int64_t>()));
-    if (!seen_shards.insert(i).second) throw Error(fmt::format("dataset merge: shard {}/{} given twice ('{}')", i, n, s));
+      throw Error(fmt::format("dataset merge: '{}' is shard {}/{}, the others are of {}", s, i, n,
+                              first["shard"]["count"].get<std::int64_t>()));
+    if (!seen_shards.insert(i).second)
+      throw Error(fmt::format("dataset merge: shard {}/{} given twice ('{}')", i, n, s));
     for (const auto& u : b["units"]) {
       const std::int64_t idx = u["index"].get<std::int64_t>();
       if (idx % n != i) continue;
       const std::string stem = part_stem(idx, u["base_id"].get<std::string>());
       const fs::path marker = dir / (stem + ".json");
       if (!fs::exists(marker))
-        throw Error(fmt::format("dataset merge: shard '{}' is unfinished (unit {} '{}' missing); resume its build first", s, idx,
-                                u["base_id"].get<std::string>()));
+        throw Error(
+            fmt::format("dataset merge: shard '{}' is unfinished (unit {} '{}' missing); resume its build first", s,
+                        idx, u["base_id"].get<std::string>()));
       json pj = read_json(marker.string());
       if (pj.value("settings_hash", "") != first.value("settings_hash", ""))
         throw Error(fmt::format("dataset merge: '{}' belongs to another build", marker.string()));

@@ -51,7 +51,8 @@ struct Dataset::Impl {
       SafeTensors st = read_safetensors((dir / (r.file + ".safetensors")).string());
       auto c = st.tensors.find("condition"), im = st.tensors.find("image");
       if (c == st.tensors.end() || im == st.tensors.end() || c->second.size(0) != n || im->second.size(0) != n)
-        throw ParseError(fmt::format("dataset part '{}': tensors 'condition' and 'image' with {} rows expected", r.file, n));
+        throw ParseError(
+            fmt::format("dataset part '{}': tensors 'condition' and 'image' with {} rows expected", r.file, n));
       l->condition = c->second;
       l->image = im->second;
     }
@@ -60,7 +61,9 @@ struct Dataset::Impl {
     if (cache.size() > 8) cache.pop_front();
     return l;
   }
-  std::int64_t row_of(const UnitRef& r, std::int64_t offset) const { return split == "val" ? r.train + offset : offset; }
+  std::int64_t row_of(const UnitRef& r, std::int64_t offset) const {
+    return split == "val" ? r.train + offset : offset;
+  }
 };
 
 Dataset::Dataset(const std::string& dir, const std::string& split) : impl_(std::make_unique<Impl>()) {
@@ -70,8 +73,10 @@ Dataset::Dataset(const std::string& dir, const std::string& split) : impl_(std::
   impl_->split = split;
   const std::string path = (fs::path(dir) / kManifest).string();
   if (!fs::exists(path))
-    throw IoError(fmt::format("'{}' is not a dataset folder (no {}; an unfinished or sharded build has none until it is "
-                              "finished or merged)", dir, kManifest));
+    throw IoError(
+        fmt::format("'{}' is not a dataset folder (no {}; an unfinished or sharded build has none until it is "
+                    "finished or merged)",
+                    dir, kManifest));
   impl_->manifest_text = read_text(path);
   try {
     impl_->manifest = json::parse(impl_->manifest_text);

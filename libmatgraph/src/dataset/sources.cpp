@@ -29,12 +29,14 @@ std::string infer_category(const std::string& name) {
       {"plaster", {"plaster", "stucco"}},
       {"sand", {"sand", "dune"}},
       {"soil", {"soil", "mud", "dirt", "ground", "clay"}},
-      {"stone", {"stone", "rock", "slate", "pebble", "gravel", "cliff", "travertine", "basalt", "limestone", "jade", "onyx"}},
+      {"stone",
+       {"stone", "rock", "slate", "pebble", "gravel", "cliff", "travertine", "basalt", "limestone", "jade", "onyx"}},
       {"rusted_metal", {"rust", "corten", "corroded"}},
       {"metal", {"metal", "steel", "iron", "alumin", "copper", "bronze", "brass", "gold", "silver", "chrome", "ferro"}},
       {"leather", {"leather", "suede"}},
       {"scales", {"scale", "snake", "crocodile", "reptile", "lizard", "dragon"}},
-      {"fabric", {"fabric", "cloth", "weave", "knit", "denim", "wool", "linen", "silk", "carpet", "tape", "wicker", "suit"}},
+      {"fabric",
+       {"fabric", "cloth", "weave", "knit", "denim", "wool", "linen", "silk", "carpet", "tape", "wicker", "suit"}},
       {"organic", {"skin", "moss", "grass", "leaf", "leaves", "fur", "shell", "coral"}},
   };
   for (const auto& [cat, words] : table)
@@ -106,7 +108,8 @@ std::vector<BaseGraph> load_base_graphs(const std::vector<std::string>& paths, s
           b.lenient = true;
         }
         if (!imp.imported) {
-          problem(file, "does not import strictly (missing: " + fmt::format("{}", fmt::join(imp.report.missing_node_types, ", ")) + ")");
+          problem(file, "does not import strictly (missing: " +
+                            fmt::format("{}", fmt::join(imp.report.missing_node_types, ", ")) + ")");
           continue;
         }
         b.graph = std::move(imp.graph);
@@ -129,7 +132,8 @@ std::vector<BaseGraph> load_base_graphs(const std::vector<std::string>& paths, s
     if (!b.graph.metadata_json.empty()) {
       try {
         auto m = nlohmann::json::parse(b.graph.metadata_json);
-        if (m.is_object() && m.contains("category") && m["category"].is_string()) b.category = m["category"].get<std::string>();
+        if (m.is_object() && m.contains("category") && m["category"].is_string())
+          b.category = m["category"].get<std::string>();
       } catch (const std::exception&) {
       }
     }

@@ -34,8 +34,9 @@ std::vector<double> retrieval_recall(const at::Tensor& descriptors, const std::v
                                      const std::vector<int>& ks) {
   const std::int64_t n = descriptors.dim() == 2 ? descriptors.size(0) : -1;
   if (n < 2 || static_cast<std::int64_t>(labels.size()) != n)
-    throw EvalError(fmt::format("retrieval_recall: {} descriptors and {} labels (need N x D with N >= 2 and one label each)",
-                                n, labels.size()));
+    throw EvalError(
+        fmt::format("retrieval_recall: {} descriptors and {} labels (need N x D with N >= 2 and one label each)", n,
+                    labels.size()));
   int kmax = 1;
   for (int k : ks) {
     if (k < 1) throw EvalError("retrieval_recall: k must be at least 1");
@@ -48,7 +49,7 @@ std::vector<double> retrieval_recall(const at::Tensor& descriptors, const std::v
   for (std::int64_t s = 0; s < n; s += chunk) {
     const std::int64_t m = std::min(chunk, n - s);
     at::Tensor d = descriptor_distances(descriptors.narrow(0, s, m), descriptors);
-    d.narrow(1, s, m).diagonal().fill_(std::numeric_limits<float>::infinity());  // leave the query out
+    d.narrow(1, s, m).diagonal().fill_(std::numeric_limits<float>::infinity());             // leave the query out
     at::Tensor nn = std::get<1>(at::topk(d, kmax, 1, /*largest=*/false, /*sorted=*/true));  // m x kmax
     at::Tensor same = lab.index_select(0, nn.flatten()).view({m, kmax}) == lab.narrow(0, s, m).unsqueeze(1);
     for (std::size_t i = 0; i < ks.size(); ++i) {

@@ -14,18 +14,17 @@
 namespace matgraph::encode_detail {
 namespace {
 
-constexpr std::int64_t kSize = 128;     // working resolution
-constexpr int kLevels = 5;              // octaves of the gradient energies: spacing 1 .. 16 px
-constexpr int kBands = 8;               // radial spectrum bands
-constexpr int kAngles = 4;              // angular spectrum bins
+constexpr std::int64_t kSize = 128;  // working resolution
+constexpr int kLevels = 5;           // octaves of the gradient energies: spacing 1 .. 16 px
+constexpr int kBands = 8;            // radial spectrum bands
+constexpr int kAngles = 4;           // angular spectrum bins
 constexpr std::int64_t kNetChannels = 12;
 constexpr int kNetLayers = 3;
 constexpr std::int64_t kGram = kNetChannels * (kNetChannels + 1) / 2;
 
 // Block weights: set so that each block contributes a similar share of the distance between
 // different materials, then adjusted by leave-one-out retrieval on a small dataset (docs/dataset.md).
-constexpr double kColourWeight = 0.9, kHistWeight = 0.5, kEnergyWeight = 0.65, kSpectrumWeight = 1.0,
-                 kGramWeight = 3.0;
+constexpr double kColourWeight = 0.9, kHistWeight = 0.5, kEnergyWeight = 0.65, kSpectrumWeight = 1.0, kGramWeight = 3.0;
 
 // Machine-independent normal draws (splitmix64 + Box-Muller), so the fixed network is the same
 // everywhere regardless of the torch version's generators.
@@ -111,14 +110,12 @@ class TextureDescriptor final : public Encoder {
     at::Tensor x = images;
     if (x.dim() == 3) x = x.unsqueeze(0);
     if (x.dim() != 4 || (x.size(1) != 3 && x.size(1) != 4) || x.size(2) < 16 || x.size(3) < 16)
-      throw EvalError(fmt::format("encode: expected B x 3 x H x W images of at least 16 px, got {}",
-                                  fmt::join(x.sizes(), " x ")));
+      throw EvalError(
+          fmt::format("encode: expected B x 3 x H x W images of at least 16 px, got {}", fmt::join(x.sizes(), " x ")));
     x = x.narrow(1, 0, 3).to(at::kFloat);
     if (x.size(2) != kSize || x.size(3) != kSize) {
-      if (x.size(2) >= kSize && x.size(3) >= kSize)
-        x = at::adaptive_avg_pool2d(x, {kSize, kSize});
-      else
-        x = at::upsample_bilinear2d(x, {kSize, kSize}, false);
+      if (x.size(2) >= kSize && x.size(3) >= kSize) x = at::adaptive_avg_pool2d(x, {kSize, kSize});
+      else x = at::upsample_bilinear2d(x, {kSize, kSize}, false);
     }
     return at::clamp(x, 0.0, 1.0);
   }
@@ -135,9 +132,11 @@ class TextureDescriptor final : public Encoder {
     at::Tensor a = ab.narrow(1, 0, 1).flatten(1), b = ab.narrow(1, 1, 1).flatten(1);
     at::Tensor chroma = at::sqrt(a * a + b * b + 1e-10);
     at::Tensor chrom = at::cat({a.mean(1, true), b.mean(1, true), at::sqrt(a.var(1, false, true) + 1e-10),
-                                at::sqrt(b.var(1, false, true) + 1e-10), chroma.mean(1, true)}, 1) / norm;
+                                at::sqrt(b.var(1, false, true) + 1e-10), chroma.mean(1, true)},
+                               1) /
+                       norm;
     at::Tensor hue = at::stack({a.sum(1), b.sum(1)}, 1) / (chroma.sum(1, true) + 1e-6);  // mean unit hue x chroma share
-    return at::cat({lm * 2.0, q, sd, chrom, hue}, 1);  // 12
+    return at::cat({lm * 2.0, q, sd, chrom, hue}, 1);                                    // 12
   }
 
   // Shares of pixels by hue (8 sectors, chromatic pixels) or achromatic, and a luminance histogram.
@@ -145,13 +144,16 @@ class TextureDescriptor final : public Encoder {
     const std::int64_t B = L.size(0);
     at::Tensor a = ab.narrow(1, 0, 1).flatten(1), b = ab.narrow(1, 1, 1).flatten(1);
     at::Tensor chroma = at::sqrt(a * a + b * b);
-    at::Tensor sector = at::floor(at::remainder(at::atan2(b, a), 2.0 * M_PI) / (2.0 * M_PI) * 8.0).clamp(0, 7).to(at::kLong);
+    at::Tensor sector =
+        at::floor(at::remainder(at::atan2(b, a), 2.0 * M_PI) / (2.0 * M_PI) * 8.0).clamp(0, 7).to(at::kLong);
     at::Tensor bin = at::where(chroma > 0.08, sector, at::full_like(sector, 8));
-    at::Tensor hue = at::zeros({B, 9}, L.options()).scatter_add_(1, bin, at::ones_like(chroma)) / static_cast<double>(a.size(1));
+    at::Tensor hue =
+        at::zeros({B, 9}, L.options()).scatter_add_(1, bin, at::ones_like(chroma)) / static_cast<double>(a.size(1));
     // Luminance relative to its mean (0 .. 2 in 8 bins), so the histogram does not slide with the light.
     at::Tensor rel = L.flatten(1) / (L.flatten(1).mean(1, true) + 1e-3);
     at::Tensor lbin = at::floor(rel.clamp(0.0, 1.9999) * 4.0).to(at::kLong);
-    at::Tensor lum = at::zeros({B, 8}, L.options()).scatter_add_(1, lbin, at::ones_like(chroma)) / static_cast<double>(a.size(1));
+    at::Tensor lum =
+        at::zeros({B, 8}, L.options()).scatter_add_(1, lbin, at::ones_like(chroma)) / static_cast<double>(a.size(1));
     return at::cat({hue, lum}, 1);  // 17
   }
 
@@ -162,7 +164,8 @@ class TextureDescriptor final : public Encoder {
       const std::int64_t d = std::int64_t{1} << l;  // differences at the level's spacing
       at::Tensor dx = at::roll(Ln, {-d}, {3}) - Ln, dy = at::roll(Ln, {-d}, {2}) - Ln;
       at::Tensor d1 = (dx + dy) * M_SQRT1_2, d2 = (dx - dy) * M_SQRT1_2;
-      at::Tensor lap = at::roll(Ln, {d}, {3}) + at::roll(Ln, {-d}, {3}) + at::roll(Ln, {d}, {2}) + at::roll(Ln, {-d}, {2}) - 4.0 * Ln;
+      at::Tensor lap = at::roll(Ln, {d}, {3}) + at::roll(Ln, {-d}, {3}) + at::roll(Ln, {d}, {2}) +
+                       at::roll(Ln, {-d}, {2}) - 4.0 * Ln;
       for (const at::Tensor& r : {dx, dy, d1, d2, lap}) e.push_back(at::log(r.pow(2).mean({1, 2, 3}) + 1e-4));
       if (l + 1 < kLevels) Ln = box2(Ln, d);
     }

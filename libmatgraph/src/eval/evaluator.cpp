@@ -29,16 +29,14 @@ struct PlannedNode {
 
 bool power_of_two(int r) { return r > 0 && (r & (r - 1)) == 0; }
 
-at::Tensor promote_to_color(const at::Tensor& g) {
-  return at::cat({g, g, g, at::ones_like(g)}, 1);
-}
+at::Tensor promote_to_color(const at::Tensor& g) { return at::cat({g, g, g, at::ones_like(g)}, 1); }
 
 }  // namespace
 
 struct Evaluator::Impl {
   Graph graph;
   const Registry* reg = nullptr;
-  std::vector<PlannedNode> plan;  // in evaluation order
+  std::vector<PlannedNode> plan;                                       // in evaluation order
   std::map<std::string, std::pair<int, const ParamDef*>> param_index;  // key -> (node index, def)
 
   struct Run {
@@ -93,7 +91,8 @@ Maps Evaluator::evaluate(const EvalOptions& opts, const ParameterSet& overrides)
   return impl_->run(opts, overrides).maps;
 }
 
-std::map<std::string, at::Tensor> Evaluator::evaluate_all(const EvalOptions& opts, const ParameterSet& overrides) const {
+std::map<std::string, at::Tensor> Evaluator::evaluate_all(const EvalOptions& opts,
+                                                          const ParameterSet& overrides) const {
   auto r = impl_->run(opts, overrides);
   std::map<std::string, at::Tensor> out;
   for (const auto& pn : impl_->plan) {
@@ -187,9 +186,9 @@ static void check_outputs(const PlannedNode& pn, NodeContext& c) {
   for (std::size_t s = 0; s < c.outputs.size(); ++s) {
     at::Tensor& o = c.outputs[s];
     if (!o.defined() || o.dim() != 4 || o.size(2) != c.res || o.size(3) != c.res)
-      throw EvalError(fmt::format("node '{}' ({}): output {} has shape [{}], expected [{}, C, {}, {}]", c.node_id,
-                                  pn.type->name, s, o.defined() ? fmt::format("{}", fmt::join(o.sizes(), ", ")) : "undefined",
-                                  c.batch, c.res, c.res));
+      throw EvalError(fmt::format(
+          "node '{}' ({}): output {} has shape [{}], expected [{}, C, {}, {}]", c.node_id, pn.type->name, s,
+          o.defined() ? fmt::format("{}", fmt::join(o.sizes(), ", ")) : "undefined", c.batch, c.res, c.res));
     if (o.size(0) == 1 && c.batch > 1) o = o.expand({c.batch, o.size(1), o.size(2), o.size(3)});
     if (o.scalar_type() != c.dtype) o = o.to(c.dtype);
   }
@@ -252,7 +251,8 @@ void Evaluator::Impl::run_node(const PlannedNode& pn, NodeContext& ctx,
     sub.batch = static_cast<std::int64_t>(rows.size());
     sub.outputs.clear();
     for (auto& in : sub.inputs)
-      if (in.defined()) in = (in.size(0) == 1 ? in.expand({B, in.size(1), in.size(2), in.size(3)}) : in).index_select(0, idx);
+      if (in.defined())
+        in = (in.size(0) == 1 ? in.expand({B, in.size(1), in.size(2), in.size(3)}) : in).index_select(0, idx);
     for (auto& [name, v] : sub.continuous) v = v.index_select(0, idx);
     set_discrete(discrete, sub, rows.front());
     call_kernel(pn, sub);

@@ -80,7 +80,8 @@ ParameterSet stack_parameters(const std::vector<Graph>& graphs, const Registry& 
     for (std::size_t gi = 0; gi < sets.size(); ++gi) {
       const at::Tensor& t = sets[gi].values.at(k);
       if (t.size(1) != t0.size(1))
-        throw EvalError(fmt::format("graph {} parameter '{}' has {} values, graph 0 has {}", gi, k, t.size(1), t0.size(1)));
+        throw EvalError(
+            fmt::format("graph {} parameter '{}' has {} values, graph 0 has {}", gi, k, t.size(1), t0.size(1)));
       parts.push_back(t);
     }
     out.values[k] = at::cat(parts, 0);

@@ -21,7 +21,8 @@ namespace {
 bool valid_id(const std::string& id) {
   if (id.empty() || id.size() > 128) return false;
   return std::all_of(id.begin(), id.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' || c == '.';
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' ||
+           c == '.';
   });
 }
 }  // namespace
@@ -43,9 +44,9 @@ bool Graph::remove_node(const std::string& id) {
   int i = index_of(id);
   if (i < 0) return false;
   nodes_.erase(nodes_.begin() + i);
-  edges_.erase(std::remove_if(edges_.begin(), edges_.end(),
-                              [&](const Edge& e) { return e.from_node == id || e.to_node == id; }),
-               edges_.end());
+  edges_.erase(
+      std::remove_if(edges_.begin(), edges_.end(), [&](const Edge& e) { return e.from_node == id || e.to_node == id; }),
+      edges_.end());
   return true;
 }
 
@@ -85,8 +86,8 @@ std::vector<int> topological_order(const Graph& g) {
   for (const auto& e : g.edges()) {
     auto a = index.find(e.from_node), b = index.find(e.to_node);
     if (a == index.end() || b == index.end())
-      throw ValidationError(fmt::format("edge {}:{} -> {}:{} refers to a missing node", e.from_node, e.from_slot,
-                                        e.to_node, e.to_slot));
+      throw ValidationError(
+          fmt::format("edge {}:{} -> {}:{} refers to a missing node", e.from_node, e.from_slot, e.to_node, e.to_slot));
     succ[a->second].push_back(b->second);
     ++indeg[b->second];
   }

@@ -131,7 +131,8 @@ Json write_value(const ParamValue& v, const ParamDef* d) {
     case ParamType::FloatArray: {
       int w = d ? d->width : 1;
       Json arr = Json::array();
-      for (std::size_t i = 0; i + w <= x.size(); i += w) arr.push_back(std::vector<double>(x.begin() + i, x.begin() + i + w));
+      for (std::size_t i = 0; i + w <= x.size(); i += w)
+        arr.push_back(std::vector<double>(x.begin() + i, x.begin() + i + w));
       return arr;
     }
   }
@@ -169,8 +170,8 @@ Graph Graph::from_json(const std::string& text, const Registry& reg) {
   auto ver = j.find("version");
   if (ver == j.end() || !ver->is_number_integer()) throw ParseError("missing integer \"version\"");
   if (ver->get<int>() < 1 || ver->get<int>() > kGraphFormatVersion)
-    throw ParseError(fmt::format("graph format version {} is not supported (this build reads 1 to {})",
-                                 ver->get<int>(), kGraphFormatVersion));
+    throw ParseError(fmt::format("graph format version {} is not supported (this build reads 1 to {})", ver->get<int>(),
+                                 kGraphFormatVersion));
   Graph g;
   g.name = str_field(j, "name", "graph");
   g.description = str_field(j, "description", "graph");
@@ -270,7 +271,8 @@ std::string Graph::to_json(const Registry& reg) const {
   }
   j["nodes"] = jn;
   Json je = Json::array();
-  for (const auto& e : edges_) je.push_back({{"from", e.from_node + ":" + e.from_slot}, {"to", e.to_node + ":" + e.to_slot}});
+  for (const auto& e : edges_)
+    je.push_back({{"from", e.from_node + ":" + e.from_slot}, {"to", e.to_node + ":" + e.to_slot}});
   j["edges"] = je;
   return j.dump(2) + "\n";
 }
@@ -316,7 +318,8 @@ std::string registry_json(const Registry& reg) {
       ins.push_back({{"name", s.name}, {"accepts", accept_name(s.accept)}, {"required", s.required}, {"doc", s.doc}});
     o["inputs"] = ins;
     Json outs = Json::array();
-    for (const auto& s : t->outputs) outs.push_back({{"name", s.name}, {"kind", kind_rule_name(s.kind)}, {"doc", s.doc}});
+    for (const auto& s : t->outputs)
+      outs.push_back({{"name", s.name}, {"kind", kind_rule_name(s.kind)}, {"doc", s.doc}});
     o["outputs"] = outs;
     Json ps = Json::array();
     for (const auto& p : t->params) {

@@ -58,13 +58,15 @@ void check_definition(const NodeType& t) {
     if (p.min > p.max) fail(fmt::format("parameter '{}' has min > max", p.name));
     if (p.type == ParamType::Enum && p.choices.empty()) fail(fmt::format("enum '{}' has no choices", p.name));
     const std::size_t n = p.default_value.size();
-    const bool ok = p.type == ParamType::FloatArray ? (n % p.width == 0 && n / p.width >= static_cast<std::size_t>(p.min_records))
-                                                   : n == static_cast<std::size_t>(p.width);
+    const bool ok = p.type == ParamType::FloatArray
+                        ? (n % p.width == 0 && n / p.width >= static_cast<std::size_t>(p.min_records))
+                        : n == static_cast<std::size_t>(p.width);
     if (!ok) fail(fmt::format("parameter '{}' has a default of the wrong size", p.name));
   }
   for (const auto& p : t.params)
     for (const auto& a : p.aliases)
-      if (t.find_param(a) || a == p.name) fail(fmt::format("alias '{}' of parameter '{}' is also a parameter name", a, p.name));
+      if (t.find_param(a) || a == p.name)
+        fail(fmt::format("alias '{}' of parameter '{}' is also a parameter name", a, p.name));
   if (t.uses_seed && !t.find_param("randomseed")) fail("uses_seed without a 'randomseed' parameter");
   for (const auto& o : t.outputs)
     if (o.kind == OutputKindRule::ColorSwitch) {

@@ -88,7 +88,8 @@ bool check_nodes(const Graph& g, const Registry& reg, bool& has_output, std::vec
     if (!t->output_usage.empty()) {
       has_output = true;
       auto [it, fresh] = usage_owner.emplace(t->output_usage, n.id);
-      if (!fresh) out.push_back({n.id, "", fmt::format("a second '{}' output (the first is '{}')", t->output_usage, it->second)});
+      if (!fresh)
+        out.push_back({n.id, "", fmt::format("a second '{}' output (the first is '{}')", t->output_usage, it->second)});
     }
     for (const auto& [pname, value] : n.params) {
       const ParamDef* d = t->find_param(pname);
@@ -123,7 +124,8 @@ bool check_edges(const Graph& g, const Registry& reg, std::vector<Issue>& out) {
     const NodeType* ta = reg.find(a->type);
     const NodeType* tb = reg.find(b->type);
     if (ta && ta->output_index(e.from_slot) < 0) {
-      out.push_back({e.from_node, e.from_slot, fmt::format("no output slot '{}' on node type '{}'", e.from_slot, ta->name)});
+      out.push_back(
+          {e.from_node, e.from_slot, fmt::format("no output slot '{}' on node type '{}'", e.from_slot, ta->name)});
       edges_ok = false;
     }
     if (tb && tb->input_index(e.to_slot) < 0) {

@@ -14,8 +14,8 @@
 #include <cstdlib>
 #include <tuple>
 
-#include "matgraph/io.hpp"
 #include "io/text.hpp"
+#include "matgraph/io.hpp"
 
 namespace matgraph {
 
@@ -52,7 +52,8 @@ at::Tensor read_image(const std::string& path) {
 void write_image(const std::string& path, const at::Tensor& image, PixelFormat fmt) {
   at::Tensor img = image.detach();
   if (img.dim() == 4) {
-    if (img.size(0) != 1) throw IoError(fmt::format("write_image '{}': batch of {} images; write them one by one", path, img.size(0)));
+    if (img.size(0) != 1)
+      throw IoError(fmt::format("write_image '{}': batch of {} images; write them one by one", path, img.size(0)));
     img = img[0];
   }
   if (img.dim() == 2) img = img.unsqueeze(0);
@@ -93,33 +94,37 @@ at::Tensor resize_image(const at::Tensor& image, std::int64_t size) {
   const bool batched = image.dim() == 4;
   at::Tensor x = batched ? image : image.unsqueeze(0);
   if (x.size(2) == size && x.size(3) == size) return image;
-  at::Tensor y = (x.size(2) >= size && x.size(3) >= size)
-                     ? at::adaptive_avg_pool2d(x, {size, size})
-                     : at::upsample_bilinear2d(x, {size, size}, false);
+  at::Tensor y = (x.size(2) >= size && x.size(3) >= size) ? at::adaptive_avg_pool2d(x, {size, size})
+                                                          : at::upsample_bilinear2d(x, {size, size}, false);
   return batched ? y : y[0];
 }
 
 namespace {
 
-int sheet_text_size(std::int64_t tile_size) { return static_cast<int>(std::clamp<std::int64_t>(tile_size / 12, 10, 18)); }
+int sheet_text_size(std::int64_t tile_size) {
+  return static_cast<int>(std::clamp<std::int64_t>(tile_size / 12, 10, 18));
+}
 
 }  // namespace
 
-std::vector<SheetTile> contact_sheet_layout(std::int64_t count, std::int64_t tile_size, int columns, int gap, bool labelled) {
+std::vector<SheetTile> contact_sheet_layout(std::int64_t count, std::int64_t tile_size, int columns, int gap,
+                                            bool labelled) {
   if (count < 1 || tile_size < 1)
-    throw Error(fmt::format("contact_sheet_layout: {} tiles of {} px (need at least one tile of 1 px)", count, tile_size));
+    throw Error(
+        fmt::format("contact_sheet_layout: {} tiles of {} px (need at least one tile of 1 px)", count, tile_size));
   if (gap < 0) throw Error(fmt::format("contact_sheet_layout: negative gap {}", gap));
   const std::int64_t cols = std::max<std::int64_t>(1, std::min<std::int64_t>(columns, count));
   const std::int64_t label_h = labelled ? sheet_text_size(tile_size) + 8 : 0;
   const std::int64_t cell_h = tile_size + label_h;
   std::vector<SheetTile> tiles(static_cast<std::size_t>(count));
   for (std::int64_t i = 0; i < count; ++i)
-    tiles[static_cast<std::size_t>(i)] = {gap + (i % cols) * (tile_size + gap), gap + (i / cols) * (cell_h + gap), tile_size};
+    tiles[static_cast<std::size_t>(i)] = {gap + (i % cols) * (tile_size + gap), gap + (i / cols) * (cell_h + gap),
+                                          tile_size};
   return tiles;
 }
 
-at::Tensor contact_sheet(const std::vector<at::Tensor>& images, int columns, int gap, const std::vector<std::string>& labels,
-                         std::vector<SheetTile>* layout_out) {
+at::Tensor contact_sheet(const std::vector<at::Tensor>& images, int columns, int gap,
+                         const std::vector<std::string>& labels, std::vector<SheetTile>* layout_out) {
   if (images.empty()) throw Error("contact_sheet: no images");
   if (!labels.empty() && labels.size() != images.size())
     throw Error(fmt::format("contact_sheet: {} labels for {} images", labels.size(), images.size()));
@@ -169,16 +174,19 @@ namespace {
 
 // One batch item of a map or render: B x C x R x R gives item `index` (item 0 when B is 1),
 // an unbatched C x R x R is the image itself.
-at::Tensor batch_item(const at::Tensor& t, std::int64_t index) { return t.dim() == 3 ? t : t[t.size(0) == 1 ? 0 : index]; }
+at::Tensor batch_item(const at::Tensor& t, std::int64_t index) {
+  return t.dim() == 3 ? t : t[t.size(0) == 1 ? 0 : index];
+}
 
 void check_render(const at::Tensor& render, std::int64_t B, std::int64_t R) {
   if (!render.defined()) return;
   const bool single = render.dim() == 3 && render.size(0) == 3;
   const bool batch = render.dim() == 4 && render.size(1) == 3 && (render.size(0) == 1 || render.size(0) == B);
   if ((!single && !batch) || render.size(-1) != R || render.size(-2) != R)
-    throw IoError(fmt::format("save_material: the render must be 3 x {1} x {1} or {0} x 3 x {1} x {1} (the maps' batch and "
-                              "resolution), got {2}",
-                              B, R, fmt::join(render.sizes(), " x ")));
+    throw IoError(
+        fmt::format("save_material: the render must be 3 x {1} x {1} or {0} x 3 x {1} x {1} (the maps' batch and "
+                    "resolution), got {2}",
+                    B, R, fmt::join(render.sizes(), " x ")));
 }
 
 }  // namespace
@@ -213,8 +221,9 @@ std::vector<std::string> save_material(const std::string& dir, const Maps& maps,
   return written;
 }
 
-std::vector<std::string> save_material(const std::string& dir, const Graph& graph, const Maps& maps, const at::Tensor& render,
-                                       const std::string& ext, PixelFormat fmt, std::int64_t index) {
+std::vector<std::string> save_material(const std::string& dir, const Graph& graph, const Maps& maps,
+                                       const at::Tensor& render, const std::string& ext, PixelFormat fmt,
+                                       std::int64_t index) {
   namespace fs = std::filesystem;
   std::vector<std::string> rest = save_material(dir, maps, render, ext, fmt, index);
   const std::string path = (fs::path(dir) / "graph.json").string();

@@ -19,7 +19,10 @@ struct Canvas {
   at::TensorAccessor<float, 3> a;
   int W, H;
   explicit Canvas(at::Tensor t)
-      : img(std::move(t)), a(img.accessor<float, 3>()), W(static_cast<int>(img.size(2))), H(static_cast<int>(img.size(1))) {}
+      : img(std::move(t)),
+        a(img.accessor<float, 3>()),
+        W(static_cast<int>(img.size(2))),
+        H(static_cast<int>(img.size(1))) {}
   void dot(int x, int y, const float* c, int r) {
     for (int dy = -r; dy <= r; ++dy)
       for (int dx = -r; dx <= r; ++dx) {
@@ -46,7 +49,8 @@ std::string tick(double v) {
 
 }  // namespace
 
-at::Tensor line_plot(const std::vector<PlotSeries>& series, const std::string& title, bool log_y, int width, int height) {
+at::Tensor line_plot(const std::vector<PlotSeries>& series, const std::string& title, bool log_y, int width,
+                     int height) {
   if (width < 160 || height < 120 || width > 8192 || height > 8192)
     throw Error(fmt::format("line_plot: size {}x{} outside 160x120..8192x8192", width, height));
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
@@ -75,7 +79,7 @@ at::Tensor line_plot(const std::vector<PlotSeries>& series, const std::string& t
     for (int g = 1; g < 4; ++g) cv.line(left, top + ph * g / 4.0, left + pw, top + ph * g / 4.0, light, 0);
     const double xs = n_max > 1 ? static_cast<double>(pw) / static_cast<double>(n_max - 1) : 0.0;
     static const float palette[][3] = {{0.12f, 0.47f, 0.71f}, {0.84f, 0.15f, 0.16f}, {0.17f, 0.63f, 0.17f},
-                                       {1.0f, 0.5f, 0.05f},   {0.58f, 0.4f, 0.74f}, {0.55f, 0.34f, 0.29f}};
+                                       {1.0f, 0.5f, 0.05f},   {0.58f, 0.4f, 0.74f},  {0.55f, 0.34f, 0.29f}};
     int legend_y = top + 16;
     for (std::size_t si = 0; si < series.size(); ++si) {
       const auto& s = series[si];

@@ -60,13 +60,16 @@ SafeTensors parse_safetensors(const void* bytes, std::size_t size, const std::st
   const std::string& path = name_for_errors;
   const char* base = static_cast<const char*>(bytes);
   const auto file_size = static_cast<std::uint64_t>(size);
-  auto bad = [&](const std::string& why) { return ParseError(fmt::format("{}: not a valid safetensors file: {}", path, why)); };
+  auto bad = [&](const std::string& why) {
+    return ParseError(fmt::format("{}: not a valid safetensors file: {}", path, why));
+  };
   if (file_size < 8) throw bad("shorter than the 8-byte header length");
   const auto* len_bytes = reinterpret_cast<const unsigned char*>(base);
   std::uint64_t header_len = 0;
   for (int i = 7; i >= 0; --i) header_len = (header_len << 8) | len_bytes[i];
   if (header_len > kMaxHeader) throw bad(fmt::format("header length {} exceeds 100 MB", header_len));
-  if (header_len > file_size - 8) throw bad(fmt::format("header length {} exceeds the file size {}", header_len, file_size));
+  if (header_len > file_size - 8)
+    throw bad(fmt::format("header length {} exceeds the file size {}", header_len, file_size));
   const std::string header(base + 8, static_cast<std::size_t>(header_len));
   nlohmann::json j;
   try {
@@ -104,15 +107,18 @@ SafeTensors parse_safetensors(const void* bytes, std::size_t size, const std::st
     std::vector<std::int64_t> shape;
     std::uint64_t numel = 1;
     for (const auto& d : shape_j) {
-      if (!d.is_number_unsigned()) throw bad(fmt::format("tensor '{}': shape entries must be non-negative integers", name));
+      if (!d.is_number_unsigned())
+        throw bad(fmt::format("tensor '{}': shape entries must be non-negative integers", name));
       const std::uint64_t v = d.get<std::uint64_t>();
-      if (v != 0 && numel > std::numeric_limits<std::uint64_t>::max() / v / 8) throw bad(fmt::format("tensor '{}': shape too large", name));
+      if (v != 0 && numel > std::numeric_limits<std::uint64_t>::max() / v / 8)
+        throw bad(fmt::format("tensor '{}': shape too large", name));
       numel *= v;
       shape.push_back(static_cast<std::int64_t>(v));
     }
     const std::uint64_t begin = off_j[0].get<std::uint64_t>(), end = off_j[1].get<std::uint64_t>();
     if (begin > end || end > data_size)
-      throw bad(fmt::format("tensor '{}': data_offsets [{}, {}] outside the {} data bytes", name, begin, end, data_size));
+      throw bad(
+          fmt::format("tensor '{}': data_offsets [{}, {}] outside the {} data bytes", name, begin, end, data_size));
     if (end - begin != numel * dt->bytes)
       throw bad(fmt::format("tensor '{}': {} bytes for {} elements of {}", name, end - begin, numel, dt->name));
     if (end > begin) ranges.emplace_back(begin, end);

@@ -16,8 +16,8 @@ namespace matgraph::io_detail {
 
 std::string find_font() {
   if (const char* env = std::getenv("MATGRAPH_FONT")) return env;
-  for (const char* f : {"/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf", "/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf",
-                        "/usr/share/fonts/TTF/DejaVuSans.ttf"}) {
+  for (const char* f : {"/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
+                        "/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf", "/usr/share/fonts/TTF/DejaVuSans.ttf"}) {
     if (std::FILE* fp = std::fopen(f, "rb")) {
       std::fclose(fp);
       return f;
@@ -30,7 +30,8 @@ bool draw_text(at::Tensor& image, const std::vector<std::tuple<int, int, std::st
                const char* what) {
   const std::string font = find_font();
   if (font.empty()) {
-    logger()->warn("{}: no TrueType font found (install fonts-dejavu-core or set MATGRAPH_FONT); labels left out", what);
+    logger()->warn("{}: no TrueType font found (install fonts-dejavu-core or set MATGRAPH_FONT); labels left out",
+                   what);
     return false;
   }
   const int H = static_cast<int>(image.size(1)), W = static_cast<int>(image.size(2));

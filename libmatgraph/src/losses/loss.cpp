@@ -21,7 +21,8 @@ at::Tensor as_batch(const at::Tensor& image, const char* what) {
   if (!image.defined()) throw EvalError(fmt::format("{}: undefined image", what));
   at::Tensor x = image;
   if (x.dim() == 3) x = x.unsqueeze(0);
-  if (x.dim() != 4) throw EvalError(fmt::format("{}: expected B x C x H x W or C x H x W, got {} dimensions", what, image.dim()));
+  if (x.dim() != 4)
+    throw EvalError(fmt::format("{}: expected B x C x H x W or C x H x W, got {} dimensions", what, image.dim()));
   if (x.size(1) == 1) x = x.expand({x.size(0), 3, x.size(2), x.size(3)});
   else if (x.size(1) == 4) x = x.narrow(1, 0, 3);
   else if (x.size(1) != 3) throw EvalError(fmt::format("{}: expected 1, 3 or 4 channels, got {}", what, x.size(1)));

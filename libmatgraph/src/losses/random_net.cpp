@@ -8,9 +8,10 @@
 namespace matgraph::losses_detail {
 
 RandomNet::RandomNet(std::int64_t seed, std::int64_t filters, std::int64_t size, int levels) : levels_(levels) {
-  at::Generator gen = at::make_generator<at::CPUGeneratorImpl>(static_cast<std::uint64_t>(seed) * 2654435761ULL + 12345);
+  at::Generator gen =
+      at::make_generator<at::CPUGeneratorImpl>(static_cast<std::uint64_t>(seed) * 2654435761ULL + 12345);
   at::Tensor w = at::normal(0.0, 1.0, {filters, 3, size, size}, gen, at::TensorOptions().dtype(at::kFloat));
-  w = w - w.mean({1, 2, 3}, true);                        // respond to structure, not to brightness
+  w = w - w.mean({1, 2, 3}, true);  // respond to structure, not to brightness
   w = w / w.reshape({filters, -1}).norm(2, 1).reshape({filters, 1, 1, 1});
   weight_ = w;
 }

@@ -58,8 +58,7 @@ class SwdLoss final : public Loss {
           at::Tensor b = at::matmul(dirs, subsample(feats[i]));                          // 1 x C x Nt
           a = std::get<0>(a.sort(2));
           b = std::get<0>(b.sort(2));
-          if (b.size(2) != a.size(2))
-            b = at::upsample_linear1d(b, {a.size(2)}, true);
+          if (b.size(2) != a.size(2)) b = at::upsample_linear1d(b, {a.size(2)}, true);
           total = total + per_item_mean((a - b).pow(2));
         }
         return total / static_cast<double>(n);

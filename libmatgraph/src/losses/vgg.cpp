@@ -28,16 +28,16 @@ Vgg19 Vgg19::load(const std::string& path) {
     const std::string wk = fmt::format("features.{}.weight", i), bk = fmt::format("features.{}.bias", i);
     auto w = st.tensors.find(wk), b = st.tensors.find(bk);
     if (w == st.tensors.end() || b == st.tensors.end())
-      throw ModelError(fmt::format("VGG-19 weights '{}': no tensor '{}' (expected torchvision's vgg19 state dict)", path,
-                                   w == st.tensors.end() ? wk : bk));
+      throw ModelError(fmt::format("VGG-19 weights '{}': no tensor '{}' (expected torchvision's vgg19 state dict)",
+                                   path, w == st.tensors.end() ? wk : bk));
     const at::Tensor& W = w->second;
     const at::Tensor& B = b->second;
     if (!at::isFloatingType(W.scalar_type()) || W.dim() != 4 || W.size(1) != in_ch || W.size(2) != 3 || W.size(3) != 3)
       throw ModelError(fmt::format("VGG-19 weights '{}': '{}' has shape {}, expected (out, {}, 3, 3)", path, wk,
                                    fmt::join(W.sizes(), "x"), in_ch));
     if (B.dim() != 1 || B.size(0) != W.size(0))
-      throw ModelError(fmt::format("VGG-19 weights '{}': '{}' has shape {}, expected ({})", path, bk, fmt::join(B.sizes(), "x"),
-                                   W.size(0)));
+      throw ModelError(fmt::format("VGG-19 weights '{}': '{}' has shape {}, expected ({})", path, bk,
+                                   fmt::join(B.sizes(), "x"), W.size(0)));
     v.weights_.push_back(W.to(at::kFloat).contiguous());
     v.biases_.push_back(B.to(at::kFloat).contiguous());
     in_ch = W.size(0);
@@ -102,8 +102,9 @@ class VggLoss final : public Loss {
 
 std::unique_ptr<Loss> make_vgg_loss(const LossOptions& o) {
   if (o.vgg_weights.empty())
-    throw ModelError("the vgg loss needs VGG-19 weights: torchvision's vgg19 state dict saved as safetensors "
-                     "(--vgg-weights FILE)");
+    throw ModelError(
+        "the vgg loss needs VGG-19 weights: torchvision's vgg19 state dict saved as safetensors "
+        "(--vgg-weights FILE)");
   return std::make_unique<VggLoss>(Vgg19::load(o.vgg_weights));
 }
 

@@ -15,7 +15,7 @@ struct Model::Impl {
   at::Tensor cond_mean, cond_std;  // dim
   std::array<bool, 3> trained{};
   std::string training_info = "{}";
-  std::vector<std::string> key_names;         // embedding row r + 1 is key_names[r] ("type/param")
+  std::vector<std::string> key_names;          // embedding row r + 1 is key_names[r] ("type/param")
   std::vector<std::vector<int>> keys_by_type;  // [type id][param id] -> row
   models_detail::Tables tables;
   std::unique_ptr<models_detail::NodeNet> nodes;

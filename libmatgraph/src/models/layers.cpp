@@ -11,7 +11,8 @@ namespace {
 constexpr double kNegative = -1e9;
 }
 
-Store::Store(std::string prefix, std::uint64_t seed) : prefix_(std::move(prefix)), gen_(at::detail::createCPUGenerator(seed)) {}
+Store::Store(std::string prefix, std::uint64_t seed)
+    : prefix_(std::move(prefix)), gen_(at::detail::createCPUGenerator(seed)) {}
 
 at::Tensor Store::make(const std::string& name, std::vector<std::int64_t> shape, double std) {
   at::Tensor t;
@@ -71,7 +72,8 @@ at::Tensor Block::step(const at::Tensor& x, const at::Tensor& c, at::Tensor& kc,
   kc.narrow(2, t, 1).copy_(qkv_[1]);
   vc.narrow(2, t, 1).copy_(qkv_[2]);
   at::Tensor k = kc.narrow(2, 0, t + 1), v = vc.narrow(2, 0, t + 1);
-  at::Tensor att = at::softmax(at::matmul(qkv_[0], k.transpose(-2, -1)) * (1.0 / std::sqrt(static_cast<double>(hw))), -1);
+  at::Tensor att =
+      at::softmax(at::matmul(qkv_[0], k.transpose(-2, -1)) * (1.0 / std::sqrt(static_cast<double>(hw))), -1);
   at::Tensor a = at::matmul(att, v).transpose(1, 2).reshape({B, 1, W});
   at::Tensor y = x + proj(a);
   h = ln2(y) + c;
@@ -90,8 +92,8 @@ at::Tensor Stack::forward(const at::Tensor& x, const at::Tensor& cond, const at:
   return lnf(h);
 }
 
-at::Tensor Stack::step(const at::Tensor& x, const at::Tensor& cond, std::vector<at::Tensor>& kc, std::vector<at::Tensor>& vc,
-                       std::int64_t t) const {
+at::Tensor Stack::step(const at::Tensor& x, const at::Tensor& cond, std::vector<at::Tensor>& kc,
+                       std::vector<at::Tensor>& vc, std::int64_t t) const {
   at::Tensor h = x;
   for (std::size_t l = 0; l < blocks.size(); ++l)
     h = blocks[l].step(h, cond.select(1, first_condition + static_cast<std::int64_t>(l)).unsqueeze(1), kc[l], vc[l], t);
@@ -99,7 +101,11 @@ at::Tensor Stack::step(const at::Tensor& x, const at::Tensor& cond, std::vector<
 }
 
 Condition::Condition(Store& s, std::int64_t dim, std::int64_t w, std::int64_t n)
-    : l1(s, "cond.fc1", dim, 2 * w), l2(s, "cond.fc2", 2 * w, n * w), null_vec(s.make("cond.null", {n, w}, 0.02)), layers(n), width(w) {}
+    : l1(s, "cond.fc1", dim, 2 * w),
+      l2(s, "cond.fc2", 2 * w, n * w),
+      null_vec(s.make("cond.null", {n, w}, 0.02)),
+      layers(n),
+      width(w) {}
 
 at::Tensor Condition::operator()(const at::Tensor& cond, const at::Tensor& use_null, std::int64_t batch) const {
   at::Tensor nul = null_vec.unsqueeze(0).expand({batch, layers, width});
@@ -112,7 +118,10 @@ at::Tensor Condition::operator()(const at::Tensor& cond, const at::Tensor& use_n
 at::Tensor causal_mask(std::int64_t t) { return at::triu(at::full({t, t}, kNegative, at::kFloat), 1); }
 
 at::Tensor key_mask(const at::Tensor& valid) {
-  return at::where(valid, at::zeros({}, at::kFloat), at::full({}, kNegative, at::kFloat)).unsqueeze(1).unsqueeze(1).to(at::kFloat);
+  return at::where(valid, at::zeros({}, at::kFloat), at::full({}, kNegative, at::kFloat))
+      .unsqueeze(1)
+      .unsqueeze(1)
+      .to(at::kFloat);
 }
 
 }  // namespace matgraph::models_detail

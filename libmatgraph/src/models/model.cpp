@@ -169,7 +169,8 @@ at::Tensor Model::forward_edges(const at::Tensor& slots, const at::Tensor& slot_
 }
 
 at::Tensor Model::forward_params(const at::Tensor& nodes, const at::Tensor& node_mask, const at::Tensor& adjacency,
-                                 const at::Tensor& params, const at::Tensor& condition, const at::Tensor& use_null) const {
+                                 const at::Tensor& params, const at::Tensor& condition,
+                                 const at::Tensor& use_null) const {
   const ParamNet& p = *impl_->params;
   const auto B = params.size(0), T = params.size(1);
   at::Tensor c = p.cond(impl_->normalise(condition), use_null, B);
@@ -182,11 +183,13 @@ at::Tensor Model::forward_params(const at::Tensor& nodes, const at::Tensor& node
 
 namespace {
 
-at::Tensor ints(const std::vector<int>& v) { return at::tensor(std::vector<std::int64_t>(v.begin(), v.end()), at::kLong); }
+at::Tensor ints(const std::vector<int>& v) {
+  return at::tensor(std::vector<std::int64_t>(v.begin(), v.end()), at::kLong);
+}
 
 /// A decoding session: the mapped condition and empty key/value caches for every decoder layer.
-DecodeState new_state(ModelPart part, const Condition& cond, const Stack& dec, const at::Tensor& normalised, std::int64_t batch,
-                      std::int64_t cap) {
+DecodeState new_state(ModelPart part, const Condition& cond, const Stack& dec, const at::Tensor& normalised,
+                      std::int64_t batch, std::int64_t cap) {
   DecodeState s;
   s.part = part;
   s.batch = batch;
@@ -201,8 +204,11 @@ DecodeState new_state(ModelPart part, const Condition& cond, const Stack& dec, c
 }
 
 void check_step(const DecodeState& s, ModelPart p, std::size_t n) {
-  if (s.part != p) throw ModelError(fmt::format("decode state of the {} model used with the {} model", to_string(s.part), to_string(p)));
-  if (static_cast<std::int64_t>(n) != s.batch) throw ModelError(fmt::format("step input has {} entries for a batch of {}", n, s.batch));
+  if (s.part != p)
+    throw ModelError(
+        fmt::format("decode state of the {} model used with the {} model", to_string(s.part), to_string(p)));
+  if (static_cast<std::int64_t>(n) != s.batch)
+    throw ModelError(fmt::format("step input has {} entries for a batch of {}", n, s.batch));
   if (s.step >= s.capacity) throw ModelError(fmt::format("decode state is full ({} steps)", s.capacity));
 }
 
@@ -219,7 +225,8 @@ at::Tensor batch_condition(const at::Tensor& cond, std::int64_t batch) {
 DecodeState Model::begin_nodes(const at::Tensor& condition, std::int64_t batch, std::int64_t capacity) const {
   at::NoGradGuard ng;
   const NodeNet& n = *impl_->nodes;
-  return new_state(ModelPart::Nodes, n.cond, n.dec, impl_->normalise(batch_condition(condition, batch)), batch, capacity);
+  return new_state(ModelPart::Nodes, n.cond, n.dec, impl_->normalise(batch_condition(condition, batch)), batch,
+                   capacity);
 }
 
 at::Tensor Model::step_nodes(DecodeState& s, const NodeStepInput& in) const {
@@ -247,7 +254,8 @@ DecodeState Model::begin_edges(const at::Tensor& condition, std::int64_t batch, 
                                const at::Tensor& slot_mask, std::int64_t capacity) const {
   at::NoGradGuard ng;
   const EdgeNet& e = *impl_->edges;
-  DecodeState s = new_state(ModelPart::Edges, e.cond, e.dec, impl_->normalise(batch_condition(condition, batch)), batch, capacity);
+  DecodeState s =
+      new_state(ModelPart::Edges, e.cond, e.dec, impl_->normalise(batch_condition(condition, batch)), batch, capacity);
   s.memory = e.encode(slots, slot_mask, s.condition);
   s.memory_mask = slot_mask;
   return s;
@@ -268,7 +276,8 @@ DecodeState Model::begin_params(const at::Tensor& condition, std::int64_t batch,
                                 const at::Tensor& node_mask, const at::Tensor& adjacency, std::int64_t capacity) const {
   at::NoGradGuard ng;
   const ParamNet& p = *impl_->params;
-  DecodeState s = new_state(ModelPart::Params, p.cond, p.dec, impl_->normalise(batch_condition(condition, batch)), batch, capacity);
+  DecodeState s =
+      new_state(ModelPart::Params, p.cond, p.dec, impl_->normalise(batch_condition(condition, batch)), batch, capacity);
   s.memory = p.encode(nodes, node_mask, adjacency, s.condition);
   return s;
 }
@@ -312,9 +321,11 @@ std::pair<at::Tensor, at::Tensor> slot_tensors(const std::vector<std::vector<Slo
   return {f, m};
 }
 
-GraphTensors graph_tensors(const std::vector<const NodeSequence*>& nodes, const std::vector<const std::vector<SlotEntry>*>& slots,
+GraphTensors graph_tensors(const std::vector<const NodeSequence*>& nodes,
+                           const std::vector<const std::vector<SlotEntry>*>& slots,
                            const std::vector<const std::vector<int>*>& edges) {
-  if (slots.size() != nodes.size() || edges.size() != nodes.size()) throw ModelError("graph_tensors: batch sizes differ");
+  if (slots.size() != nodes.size() || edges.size() != nodes.size())
+    throw ModelError("graph_tensors: batch sizes differ");
   std::size_t N = 1;
   for (const auto* n : nodes) N = std::max(N, n->types.size());
   const auto B = static_cast<std::int64_t>(nodes.size()), NN = static_cast<std::int64_t>(N);

@@ -20,7 +20,9 @@ constexpr const char* kFormat = "matgraph.model";
 constexpr ModelPart kParts[] = {ModelPart::Nodes, ModelPart::Edges, ModelPart::Params};
 
 json size_json(const TransformerSize& s) { return {{"width", s.width}, {"layers", s.layers}, {"heads", s.heads}}; }
-TransformerSize size_from(const json& j) { return {j.at("width").get<int>(), j.at("layers").get<int>(), j.at("heads").get<int>()}; }
+TransformerSize size_from(const json& j) {
+  return {j.at("width").get<int>(), j.at("layers").get<int>(), j.at("heads").get<int>()};
+}
 
 std::vector<double> to_vec(const at::Tensor& t) {
   at::Tensor c = t.to(at::kDouble).contiguous();
@@ -46,9 +48,15 @@ std::string config_text(const Model::Impl& m) {
                  {"max_param_tokens", c.max_param_tokens},
                  {"condition_dropout", c.condition_dropout}};
   const Tables& t = m.tables;
-  j["tables"] = {{"node_vocab", t.node_vocab},       {"param_vocab", t.param_vocab},       {"depths", t.depths},
-                 {"positions", t.positions},         {"slot_ids", t.slot_ids},             {"slot_positions", t.slot_positions},
-                 {"edge_positions", t.edge_positions}, {"param_positions", t.param_positions}, {"vectors", t.vectors},
+  j["tables"] = {{"node_vocab", t.node_vocab},
+                 {"param_vocab", t.param_vocab},
+                 {"depths", t.depths},
+                 {"positions", t.positions},
+                 {"slot_ids", t.slot_ids},
+                 {"slot_positions", t.slot_positions},
+                 {"edge_positions", t.edge_positions},
+                 {"param_positions", t.param_positions},
+                 {"vectors", t.vectors},
                  {"arrays", t.arrays}};
   for (ModelPart p : kParts) j["trained"][to_string(p)] = m.trained[static_cast<std::size_t>(p)];
   j["condition"] = {{"mean", to_vec(m.cond_mean)}, {"std", to_vec(m.cond_std)}};
@@ -67,12 +75,14 @@ std::unique_ptr<Model::Impl> impl_from_config(const std::string& text, const std
   } catch (const json::exception& e) {
     throw bad(std::string("not JSON: ") + e.what());
   }
-  if (!j.is_object() || j.value("format", "") != kFormat) throw bad("not a matgraph model configuration (format is not \"matgraph.model\")");
+  if (!j.is_object() || j.value("format", "") != kFormat)
+    throw bad("not a matgraph model configuration (format is not \"matgraph.model\")");
   auto impl = std::make_unique<Model::Impl>();
   try {
     const int version = j.at("version").get<int>();
     if (version > kModelFormatVersion)
-      throw bad(fmt::format("model format version {} is newer than this matgraph reads ({}); upgrade matgraph", version, kModelFormatVersion));
+      throw bad(fmt::format("model format version {} is newer than this matgraph reads ({}); upgrade matgraph", version,
+                            kModelFormatVersion));
     impl->encoder = j.at("encoder").at("name").get<std::string>();
     impl->dim = j.at("encoder").at("dim").get<std::int64_t>();
     const json& c = j.at("config");
@@ -90,8 +100,10 @@ std::unique_ptr<Model::Impl> impl_from_config(const std::string& text, const std
     mc.max_param_tokens = c.at("max_param_tokens").get<int>();
     mc.condition_dropout = c.at("condition_dropout").get<double>();
     for (const TransformerSize* s : {&mc.nodes, &mc.edges, &mc.params})
-      if (s->width <= 0 || s->heads <= 0 || s->layers <= 0 || s->width % s->heads != 0 || s->width > 4096 || s->layers > 64)
-        throw bad(fmt::format("transformer size {}/{}/{} is not usable (width a multiple of heads)", s->width, s->layers, s->heads));
+      if (s->width <= 0 || s->heads <= 0 || s->layers <= 0 || s->width % s->heads != 0 || s->width > 4096 ||
+          s->layers > 64)
+        throw bad(fmt::format("transformer size {}/{}/{} is not usable (width a multiple of heads)", s->width,
+                              s->layers, s->heads));
     const json& t = j.at("tables");
     Tables& tb = impl->tables;
     tb.node_vocab = t.at("node_vocab").get<std::int64_t>();
@@ -110,7 +122,8 @@ std::unique_ptr<Model::Impl> impl_from_config(const std::string& text, const std
     const auto mean = j.at("condition").at("mean").get<std::vector<double>>();
     const auto sd = j.at("condition").at("std").get<std::vector<double>>();
     if (static_cast<std::int64_t>(mean.size()) != impl->dim || static_cast<std::int64_t>(sd.size()) != impl->dim)
-      throw bad(fmt::format("condition statistics have {} / {} entries, the encoder {}", mean.size(), sd.size(), impl->dim));
+      throw bad(
+          fmt::format("condition statistics have {} / {} entries, the encoder {}", mean.size(), sd.size(), impl->dim));
     impl->cond_mean = at::tensor(mean, at::kDouble).to(at::kFloat);
     impl->cond_std = at::tensor(sd, at::kDouble).to(at::kFloat);
     impl->training_info = j.value("training", json::object()).dump();
@@ -122,7 +135,8 @@ std::unique_ptr<Model::Impl> impl_from_config(const std::string& text, const std
     if (impl->vocab.node_vocab() != tb.node_vocab || impl->vocab.param_vocab() != tb.param_vocab)
       throw bad("the vocabulary does not match the model's tables");
     for (const auto& name : impl->vocab.types())
-      if (!Registry::global().find(name)) throw bad(fmt::format("node type '{}' of the model is not in this matgraph's registry", name));
+      if (!Registry::global().find(name))
+        throw bad(fmt::format("node type '{}' of the model is not in this matgraph's registry", name));
   } catch (const json::exception& e) {
     throw bad(std::string("malformed configuration: ") + e.what());
   }
@@ -137,12 +151,13 @@ void read_weights(Model::Impl& impl, const SafeTensors& st, const std::string& w
       auto it = st.tensors.find(name);
       if (it == st.tensors.end()) {
         if (impl.trained[static_cast<std::size_t>(p)])
-          throw ModelError(fmt::format("{}: tensor '{}' of the trained {} model is missing", where, name, to_string(p)));
+          throw ModelError(
+              fmt::format("{}: tensor '{}' of the trained {} model is missing", where, name, to_string(p)));
         continue;
       }
       if (it->second.sizes() != t.sizes())
-        throw ModelError(fmt::format("{}: tensor '{}' has shape {}, the model expects {}", where, name, fmt::join(it->second.sizes(), "x"),
-                                     fmt::join(t.sizes(), "x")));
+        throw ModelError(fmt::format("{}: tensor '{}' has shape {}, the model expects {}", where, name,
+                                     fmt::join(it->second.sizes(), "x"), fmt::join(t.sizes(), "x")));
       if (!at::isfinite(it->second.to(at::kFloat)).all().item<bool>())
         throw ModelError(fmt::format("{}: tensor '{}' holds non-finite values", where, name));
       t.copy_(it->second.to(at::kFloat));
@@ -191,20 +206,23 @@ void Model::save(const std::string& dir) const {
 #ifdef MATGRAPH_DEFAULT_MODEL_DIR
 #define MG_STR2(x) #x
 #define MG_STR(x) MG_STR2(x)
-__asm__(".section .rodata\n"
-        ".balign 64\n"
-        ".hidden mg_default_model_config\n"
-        "mg_default_model_config:\n"
-        ".incbin \"" MATGRAPH_DEFAULT_MODEL_DIR "/config.json\"\n"
-        ".hidden mg_default_model_config_end\n"
-        "mg_default_model_config_end:\n"
-        ".balign 64\n"
-        ".hidden mg_default_model_weights\n"
-        "mg_default_model_weights:\n"
-        ".incbin \"" MATGRAPH_DEFAULT_MODEL_DIR "/weights.safetensors\"\n"
-        ".hidden mg_default_model_weights_end\n"
-        "mg_default_model_weights_end:\n"
-        ".previous\n");
+__asm__(
+    ".section .rodata\n"
+    ".balign 64\n"
+    ".hidden mg_default_model_config\n"
+    "mg_default_model_config:\n"
+    ".incbin \"" MATGRAPH_DEFAULT_MODEL_DIR
+    "/config.json\"\n"
+    ".hidden mg_default_model_config_end\n"
+    "mg_default_model_config_end:\n"
+    ".balign 64\n"
+    ".hidden mg_default_model_weights\n"
+    "mg_default_model_weights:\n"
+    ".incbin \"" MATGRAPH_DEFAULT_MODEL_DIR
+    "/weights.safetensors\"\n"
+    ".hidden mg_default_model_weights_end\n"
+    "mg_default_model_weights_end:\n"
+    ".previous\n");
 extern "C" const char mg_default_model_config[], mg_default_model_config_end[];
 extern "C" const char mg_default_model_weights[], mg_default_model_weights_end[];
 #endif
@@ -214,14 +232,17 @@ const Model& Model::default_model() {
   static const Model model = [] {
     const std::string where = "the embedded default model";
     auto impl = impl_from_config(std::string(mg_default_model_config, mg_default_model_config_end), where);
-    SafeTensors st = parse_safetensors(mg_default_model_weights,
-                                       static_cast<std::size_t>(mg_default_model_weights_end - mg_default_model_weights), where);
+    SafeTensors st =
+        parse_safetensors(mg_default_model_weights,
+                          static_cast<std::size_t>(mg_default_model_weights_end - mg_default_model_weights), where);
     read_weights(*impl, st, where);
     return Model(std::move(impl));
   }();
   return model;
 #else
-  throw ModelError("this matgraph was built without a default model (libmatgraph/data/models/default was missing); pass a model folder");
+  throw ModelError(
+      "this matgraph was built without a default model (libmatgraph/data/models/default was missing); pass a model "
+      "folder");
 #endif
 }
 

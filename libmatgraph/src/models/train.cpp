@@ -84,7 +84,8 @@ SavedState load_state(const std::string& out, ModelPart p, AdamW& opt) {
   if (s.done) return s;
   at::NoGradGuard ng;
   for (std::size_t i = 0; i < opt.names.size(); ++i) {
-    for (auto [prefix, dst] : {std::pair<const char*, at::Tensor*>{"w.", &opt.params[i]}, {"m.", &opt.m[i]}, {"v.", &opt.v[i]}}) {
+    for (auto [prefix, dst] :
+         {std::pair<const char*, at::Tensor*>{"w.", &opt.params[i]}, {"m.", &opt.m[i]}, {"v.", &opt.v[i]}}) {
       auto it = st.tensors.find(prefix + opt.names[i]);
       if (it == st.tensors.end() || it->second.sizes() != dst->sizes())
         throw ModelError(fmt::format("{}: training state does not match the model (tensor '{}')", path, opt.names[i]));
@@ -98,7 +99,8 @@ SavedState load_state(const std::string& out, ModelPart p, AdamW& opt) {
 }
 
 /// Batches of one epoch: shuffled, grouped by similar length (less padding), batch order shuffled.
-std::vector<std::vector<std::int64_t>> epoch_batches(ModelPart part, const SplitData& data, int batch, std::uint64_t seed) {
+std::vector<std::vector<std::int64_t>> epoch_batches(ModelPart part, const SplitData& data, int batch,
+                                                     std::uint64_t seed) {
   std::vector<std::int64_t> idx(data.samples.size());
   std::iota(idx.begin(), idx.end(), 0);
   std::mt19937_64 rng(seed);
@@ -106,8 +108,9 @@ std::vector<std::vector<std::int64_t>> epoch_batches(ModelPart part, const Split
   const std::size_t group = static_cast<std::size_t>(batch) * 32;
   for (std::size_t g = 0; g < idx.size(); g += group) {
     auto e = idx.begin() + static_cast<std::ptrdiff_t>(std::min(idx.size(), g + group));
-    std::stable_sort(idx.begin() + static_cast<std::ptrdiff_t>(g), e,
-                     [&](std::int64_t a, std::int64_t b) { return sample_length(part, data, a) < sample_length(part, data, b); });
+    std::stable_sort(idx.begin() + static_cast<std::ptrdiff_t>(g), e, [&](std::int64_t a, std::int64_t b) {
+      return sample_length(part, data, a) < sample_length(part, data, b);
+    });
   }
   // At most `batch` sequences, and at most batch x 320 padded tokens (long parameter sequences
   // come in smaller batches: attention memory grows with the square of the length).
@@ -117,7 +120,8 @@ std::vector<std::vector<std::int64_t>> epoch_batches(ModelPart part, const Split
   std::int64_t longest = 0;
   for (std::int64_t i : idx) {
     const std::int64_t len = sample_length(part, data, i);
-    if (!cur.empty() && (static_cast<int>(cur.size()) == batch || static_cast<std::int64_t>(cur.size() + 1) * std::max(longest, len) > budget)) {
+    if (!cur.empty() && (static_cast<int>(cur.size()) == batch ||
+                         static_cast<std::int64_t>(cur.size() + 1) * std::max(longest, len) > budget)) {
       out.push_back(std::move(cur));
       cur.clear();
       longest = 0;
@@ -154,7 +158,8 @@ struct LogRow {
 void write_log(const std::string& out, const std::vector<LogRow>& rows, TrainReport& rep) {
   std::string csv = "part,epoch,step,lr,train_loss,val_loss,best_val_loss,elapsed_s\n";
   for (const auto& r : rows)
-    csv += fmt::format("{},{},{},{:.3g},{:.5f},{:.5f},{:.5f},{:.1f}\n", r.part, r.epoch, r.step, r.lr, r.train, r.val, r.best, r.elapsed);
+    csv += fmt::format("{},{},{},{:.3g},{:.5f},{:.5f},{:.5f},{:.1f}\n", r.part, r.epoch, r.step, r.lr, r.train, r.val,
+                       r.best, r.elapsed);
   rep.log_csv = (fs::path(out) / "train_log.csv").string();
   write_text_atomic(rep.log_csv, csv);
   std::vector<PlotSeries> series;
@@ -187,8 +192,8 @@ std::vector<LogRow> read_log(const std::string& out) {
   while (std::getline(f, line)) {
     LogRow r{};
     char part[16] = {};
-    if (std::sscanf(line.c_str(), "%15[^,],%d,%ld,%lf,%lf,%lf,%lf,%lf", part, &r.epoch, &r.step, &r.lr, &r.train, &r.val, &r.best,
-                    &r.elapsed) == 8) {
+    if (std::sscanf(line.c_str(), "%15[^,],%d,%ld,%lf,%lf,%lf,%lf,%lf", part, &r.epoch, &r.step, &r.lr, &r.train,
+                    &r.val, &r.best, &r.elapsed) == 8) {
       r.part = part;
       rows.push_back(r);
     }
@@ -199,7 +204,8 @@ std::vector<LogRow> read_log(const std::string& out) {
 void check_train_options(const TrainOptions& o) {
   if (o.data.empty()) throw Error("train: no dataset folder given");
   if (o.out.empty()) throw Error("train: no model folder given");
-  if (!(o.condition_lr_scale > 0) || o.condition_lr_scale > 1000) throw Error("train: condition_lr_scale must be in (0, 1000]");
+  if (!(o.condition_lr_scale > 0) || o.condition_lr_scale > 1000)
+    throw Error("train: condition_lr_scale must be in (0, 1000]");
   if (o.max_steps < 0) throw Error("train: max_steps must be 0 (no limit) or positive");
   if (o.epochs < 1 || o.batch < 1 || !(o.lr > 0) || o.validations_per_epoch < 1)
     throw Error("train: epochs, batch, learning rate and validations per epoch must be positive");
@@ -208,16 +214,16 @@ void check_train_options(const TrainOptions& o) {
 
 // The model to train: the one in o.out (which must read the dataset's conditions), or a new one
 // with a vocabulary fitted to (up to 8000 of) the training graphs.
-std::unique_ptr<Model> open_model(const TrainOptions& o, const Dataset& train_ds, const std::vector<std::int64_t>& train_which,
-                                  bool existing) {
+std::unique_ptr<Model> open_model(const TrainOptions& o, const Dataset& train_ds,
+                                  const std::vector<std::int64_t>& train_which, bool existing) {
   const json manifest = json::parse(train_ds.manifest_json());
   const std::string encoder = manifest.at("settings").at("encoder").at("name").get<std::string>();
   const std::int64_t dim = manifest.at("settings").at("encoder").at("dim").get<std::int64_t>();
   if (existing) {
     auto model = std::make_unique<Model>(Model::load(o.out));
     if (model->encoder() != encoder || model->condition_dim() != dim)
-      throw ModelError(fmt::format("train: the model in '{}' reads '{}' conditions ({}), the dataset has '{}' ({})", o.out, model->encoder(),
-                                   model->condition_dim(), encoder, dim));
+      throw ModelError(fmt::format("train: the model in '{}' reads '{}' conditions ({}), the dataset has '{}' ({})",
+                                   o.out, model->encoder(), model->condition_dim(), encoder, dim));
     return model;
   }
   // (ranges beyond the vocabulary's are clamped)
@@ -233,8 +239,17 @@ class PartTrainer {
  public:
   PartTrainer(const TrainOptions& o, Model& m, ModelPart part, const SplitData& train, const SplitData& val, json& info,
               std::vector<LogRow>& rows, TrainReport& rep, Clock::time_point t0)
-      : o_(o), m_(m), part_(part), train_(train), val_(val), info_(info), rows_(rows), rep_(rep), t0_(t0),
-        epochs_(o.part_epochs.count(part) ? o.part_epochs.at(part) : o.epochs), opt_(m.parameters(part)) {
+      : o_(o),
+        m_(m),
+        part_(part),
+        train_(train),
+        val_(val),
+        info_(info),
+        rows_(rows),
+        rep_(rep),
+        t0_(t0),
+        epochs_(o.part_epochs.count(part) ? o.part_epochs.at(part) : o.epochs),
+        opt_(m.parameters(part)) {
     for (const std::string& n : opt_.names) {
       const bool cond = n.rfind("cond.", 0) == 0 || n.find(".cond.") != std::string::npos;
       opt_.scale.push_back(cond ? o.condition_lr_scale : 1.0);
@@ -275,8 +290,9 @@ class PartTrainer {
 
  private:
   std::vector<std::vector<std::int64_t>> batches_of(int epoch) const {
-    return epoch_batches(part_, train_, o_.batch,
-                         o_.seed * 1000003ULL + static_cast<std::uint64_t>(epoch) * 7919ULL + static_cast<std::uint64_t>(part_));
+    return epoch_batches(
+        part_, train_, o_.batch,
+        o_.seed * 1000003ULL + static_cast<std::uint64_t>(epoch) * 7919ULL + static_cast<std::uint64_t>(part_));
   }
 
   // Steps per epoch, the schedule's length and warm-up, the validation checkpoints.
@@ -286,24 +302,28 @@ class PartTrainer {
     per_epoch_ = static_cast<std::int64_t>(batches_of(0).size());
     total_ = per_epoch_ * epochs_;
     warmup_ = std::min<std::int64_t>(200, std::max<std::int64_t>(1, total_ / 20));
-    for (int k = 1; k <= o_.validations_per_epoch; ++k) checkpoints_.push_back(per_epoch_ * k / o_.validations_per_epoch);
+    for (int k = 1; k <= o_.validations_per_epoch; ++k)
+      checkpoints_.push_back(per_epoch_ * k / o_.validations_per_epoch);
     stop_at_ = o_.max_steps > 0 ? std::min(total_, o_.max_steps) : total_;
   }
 
   double lr_at(std::int64_t s) const {
     if (s < warmup_) return o_.lr * static_cast<double>(s + 1) / static_cast<double>(warmup_);
-    const double x = static_cast<double>(s - warmup_) / static_cast<double>(std::max<std::int64_t>(1, total_ - warmup_));
+    const double x =
+        static_cast<double>(s - warmup_) / static_cast<double>(std::max<std::int64_t>(1, total_ - warmup_));
     return o_.lr * (0.1 + 0.9 * 0.5 * (1.0 + std::cos(M_PI * std::min(1.0, x))));
   }
 
   void run_epoch(int epoch) {
     const auto batches = batches_of(epoch);
     const std::int64_t n_batches = std::min<std::int64_t>(per_epoch_, static_cast<std::int64_t>(batches.size()));
-    for (std::int64_t k = step_ - static_cast<std::int64_t>(epoch) * per_epoch_; k < per_epoch_ && step_ < stop_at_ && !stop_; ++k) {
+    for (std::int64_t k = step_ - static_cast<std::int64_t>(epoch) * per_epoch_;
+         k < per_epoch_ && step_ < stop_at_ && !stop_; ++k) {
       // (a shorter epoch counts its missing steps as done)
-      Batch b = k < n_batches ? make_batch(part_, train_, batches[static_cast<std::size_t>(k)], m_.vocabulary(),
-                                           m_.config().condition_dropout, o_.seed + static_cast<std::uint64_t>(step_) * 31ULL)
-                              : Batch{};
+      Batch b = k < n_batches
+                    ? make_batch(part_, train_, batches[static_cast<std::size_t>(k)], m_.vocabulary(),
+                                 m_.config().condition_dropout, o_.seed + static_cast<std::uint64_t>(step_) * 31ULL)
+                    : Batch{};
       if (b.count > 0) train_step(b);
       ++step_;
       const std::int64_t in_epoch = step_ - static_cast<std::int64_t>(epoch) * per_epoch_;
@@ -344,9 +364,9 @@ class PartTrainer {
     if (improved) best_ = crit;
     if (improved || !o_.keep_best) {
       m_.set_trained(part_, true);
-      info_["parts"][to_string(part_)] = {{"best_val_loss", best_}, {"val_loss", last_val_}, {"kept", o_.keep_best ? "best" : "last"},
-                                          {"epoch", epoch + 1}, {"step", step_},
-                                          {"parameters", m_.num_parameters(part_)}};
+      info_["parts"][to_string(part_)] = {
+          {"best_val_loss", best_}, {"val_loss", last_val_}, {"kept", o_.keep_best ? "best" : "last"},
+          {"epoch", epoch + 1},     {"step", step_},         {"parameters", m_.num_parameters(part_)}};
       m_.set_training_info(info_.dump());
       m_.save(o_.out);
     }
@@ -354,8 +374,8 @@ class PartTrainer {
     save_state(o_.out, part_, opt_, now);
     rows_.push_back({to_string(part_), epoch + 1, step_, lr_at(step_), running_, last_val_, best_, since(t0_)});
     write_log(o_.out, rows_, rep_);
-    logger()->info("train: {} epoch {} step {}: train {:.4f}, val {:.4f}, best {:.4f}", to_string(part_), epoch + 1, step_, running_,
-                   last_val_, best_);
+    logger()->info("train: {} epoch {} step {}: train {:.4f}, val {:.4f}, best {:.4f}", to_string(part_), epoch + 1,
+                   step_, running_, last_val_, best_);
   }
 
   // Reports progress; a cancel saves the state and stops.
@@ -370,7 +390,8 @@ class PartTrainer {
     p.val_loss = last_val_;
     p.best_val_loss = best_;
     p.elapsed_s = since(tp_);
-    p.eta_s = step_ > start_ ? p.elapsed_s / static_cast<double>(step_ - start_) * static_cast<double>(total_ - step_) : 0.0;
+    p.eta_s =
+        step_ > start_ ? p.elapsed_s / static_cast<double>(step_ - start_) * static_cast<double>(total_ - step_) : 0.0;
     if (!o_.progress(p)) {
       stop_ = true;
       rep_.cancelled = true;
@@ -432,7 +453,8 @@ TrainReport train(const TrainOptions& o) {
     throw Error(fmt::format("train: --resume, but '{}' holds no saved training state", o.out));
   std::unique_ptr<Model> model = open_model(o, train_ds, train_which, existing);
   Model& m = *model;
-  logger()->info("train: reading {} training and {} validation samples of '{}'", train_which.size(), val_ds.size(), o.data);
+  logger()->info("train: reading {} training and {} validation samples of '{}'", train_which.size(), val_ds.size(),
+                 o.data);
   SplitData train_data = prepare_split(train_ds, train_which, m);
   SplitData val_data = prepare_split(val_ds, choose_samples(val_ds.size(), 0, 0), m);
   if (train_data.samples.empty()) throw Error("train: no training sample fits the model's vocabulary and limits");

@@ -49,7 +49,8 @@ void linearize_range(const Dataset& ds, const std::vector<std::int64_t>& which, 
       continue;
     }
     if (static_cast<int>(seq.params.tokens.size()) > cfg.max_param_tokens ||
-        static_cast<int>(seq.nodes.types.size()) > cfg.max_nodes + 2 || static_cast<int>(seq.slots.size()) > cfg.max_slots + 2) {
+        static_cast<int>(seq.nodes.types.size()) > cfg.max_nodes + 2 ||
+        static_cast<int>(seq.slots.size()) > cfg.max_slots + 2) {
       ++out.skipped;
       continue;
     }
@@ -245,7 +246,8 @@ Batch make_batch(ModelPart part, const SplitData& data, const std::vector<std::i
 
 at::Tensor batch_loss(ModelPart part, const Model& model, const Batch& b) {
   auto ce = [](const at::Tensor& logits, const at::Tensor& targets) {
-    return at::cross_entropy_loss(logits.reshape({-1, logits.size(-1)}), targets.reshape({-1}), {}, at::Reduction::Mean, -100);
+    return at::cross_entropy_loss(logits.reshape({-1, logits.size(-1)}), targets.reshape({-1}), {}, at::Reduction::Mean,
+                                  -100);
   };
   switch (part) {
     case ModelPart::Nodes: {

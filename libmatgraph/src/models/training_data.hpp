@@ -27,8 +27,8 @@ struct SequenceSample {
 struct SplitData {
   std::vector<Structure> structures;
   std::vector<SequenceSample> samples;
-  at::Tensor conditions;    // rows of the split, N x dim
-  std::int64_t skipped = 0; // samples left out (types outside the vocabulary, too long)
+  at::Tensor conditions;     // rows of the split, N x dim
+  std::int64_t skipped = 0;  // samples left out (types outside the vocabulary, too long)
 };
 
 /// Which samples of a split to read: all, or a seeded random subset of `max_samples`.

@@ -11,8 +11,8 @@
 /// Every file in MATGRAPH_NODE_SOURCES (libmatgraph/CMakeLists.txt) has exactly one; the build
 /// generates builtin_nodes.cpp, which calls them all once, from the first Registry::global().
 /// (No static registrar objects: a static library's linker would drop their object files.)
-#define MATGRAPH_REGISTER_NODES(file_id)                  \
-  void register_nodes_##file_id(Registry& registry);     \
+#define MATGRAPH_REGISTER_NODES(file_id)             \
+  void register_nodes_##file_id(Registry& registry); \
   void register_nodes_##file_id(Registry& registry)
 
 namespace matgraph::def {
@@ -29,13 +29,15 @@ inline ParamDef real(std::string name, double dflt, double lo, double hi, std::s
 }
 
 inline ParamDef integer(std::string name, std::int64_t dflt, std::int64_t lo, std::int64_t hi, std::string doc) {
-  ParamDef p = real(std::move(name), static_cast<double>(dflt), static_cast<double>(lo), static_cast<double>(hi), std::move(doc));
+  ParamDef p = real(std::move(name), static_cast<double>(dflt), static_cast<double>(lo), static_cast<double>(hi),
+                    std::move(doc));
   p.type = ParamType::Int;
   return p;
 }
 
 /// An integer vector (Substance's int2..int4): `dflt.size()` integers, each in [lo, hi].
-inline ParamDef integers(std::string name, std::vector<double> dflt, std::int64_t lo, std::int64_t hi, std::string doc) {
+inline ParamDef integers(std::string name, std::vector<double> dflt, std::int64_t lo, std::int64_t hi,
+                         std::string doc) {
   ParamDef p = integer(std::move(name), 0, lo, hi, std::move(doc));
   p.width = static_cast<int>(dflt.size());
   p.default_value = std::move(dflt);

@@ -5,23 +5,23 @@
 namespace matgraph {
 namespace {
 
-const std::vector<std::string> kModes = {"copy", "add", "subtract", "multiply", "add_sub", "max",
-                                         "min", "switch", "divide", "overlay", "screen", "soft_light"};
+const std::vector<std::string> kModes = {"copy", "add",    "subtract", "multiply", "add_sub", "max",
+                                         "min",  "switch", "divide",   "overlay",  "screen",  "soft_light"};
 
 at::Tensor blend_mode(std::int64_t mode, const at::Tensor& s, const at::Tensor& d) {
   switch (mode) {
-    case 0: return s;                                          // copy
-    case 1: return d + s;                                      // add (linear dodge)
-    case 2: return d - s;                                      // subtract
-    case 3: return d * s;                                      // multiply
-    case 4: return d + 2.0 * s - 1.0;                          // add_sub: above 0.5 adds, below subtracts
-    case 5: return at::maximum(d, s);                          // max (lighten)
-    case 6: return at::minimum(d, s);                          // min (darken)
-    case 7: return s;                                          // switch: opacity picks between the two
-    case 8: return d / at::clamp(s, 1e-4, 1e9);                // divide
+    case 0: return s;                            // copy
+    case 1: return d + s;                        // add (linear dodge)
+    case 2: return d - s;                        // subtract
+    case 3: return d * s;                        // multiply
+    case 4: return d + 2.0 * s - 1.0;            // add_sub: above 0.5 adds, below subtracts
+    case 5: return at::maximum(d, s);            // max (lighten)
+    case 6: return at::minimum(d, s);            // min (darken)
+    case 7: return s;                            // switch: opacity picks between the two
+    case 8: return d / at::clamp(s, 1e-4, 1e9);  // divide
     case 9: return at::where(d < 0.5, 2.0 * d * s, 1.0 - 2.0 * (1.0 - d) * (1.0 - s));  // overlay
-    case 10: return 1.0 - (1.0 - d) * (1.0 - s);               // screen
-    case 11: return (1.0 - 2.0 * s) * d * d + 2.0 * s * d;     // soft light (Pegtop)
+    case 10: return 1.0 - (1.0 - d) * (1.0 - s);                                        // screen
+    case 11: return (1.0 - 2.0 * s) * d * d + 2.0 * s * d;                              // soft light (Pegtop)
     default: return s;
   }
 }
@@ -30,18 +30,22 @@ NodeType make_blend() {
   NodeType t;
   t.name = "blend";
   t.category = "filter";
-  t.doc = "Blends the source (foreground) onto the destination (background): "
-          "out = lerp(destination, mode(source, destination), opacitymult x opacity mask), clamped to [0,1].";
+  t.doc =
+      "Blends the source (foreground) onto the destination (background): "
+      "out = lerp(destination, mode(source, destination), opacitymult x opacity mask), clamped to [0,1].";
   t.inputs = {def::input("source", SlotAccept::Any, "Foreground image."),
               def::input("destination", SlotAccept::Any, "Background image."),
-              def::input("opacity", SlotAccept::Gray, "Optional grayscale mask multiplying the opacity (white where absent).", false)};
+              def::input("opacity", SlotAccept::Gray,
+                         "Optional grayscale mask multiplying the opacity (white where absent).", false)};
   t.outputs = {def::output(OutputKindRule::FollowInputs, "The blend: colour if either input is colour.")};
-  t.params = {def::choice("blendingmode", kModes, 0,
-                          "copy, add, subtract, multiply, add_sub (linear light), max (lighten), min (darken), "
-                          "switch, divide, overlay, screen, soft_light."),
-              def::real("opacitymult", 1.0, 0.0, 1.0, "Opacity of the foreground."),
-              def::boolean("alphablending", true, "Colour only: also weight by the source alpha, and composite alpha 'over'."),
-              def::vec("maskrectangle", {0, 1, 0, 1}, 0.0, 1.0, "Blend only inside this rectangle: left, right, top, bottom in UV.")};
+  t.params = {
+      def::choice("blendingmode", kModes, 0,
+                  "copy, add, subtract, multiply, add_sub (linear light), max (lighten), min (darken), "
+                  "switch, divide, overlay, screen, soft_light."),
+      def::real("opacitymult", 1.0, 0.0, 1.0, "Opacity of the foreground."),
+      def::boolean("alphablending", true, "Colour only: also weight by the source alpha, and composite alpha 'over'."),
+      def::vec("maskrectangle", {0, 1, 0, 1}, 0.0, 1.0,
+               "Blend only inside this rectangle: left, right, top, bottom in UV.")};
   t.kernel = [](NodeContext& c) {
     at::Tensor s = c.in(0), d = c.in(1);
     const bool color = c.output_kinds[0] == ChannelKind::Color;
@@ -78,8 +82,6 @@ NodeType make_blend() {
 
 }  // namespace
 
-MATGRAPH_REGISTER_NODES(filters_blend) {
-  registry.add(make_blend());
-}
+MATGRAPH_REGISTER_NODES(filters_blend) { registry.add(make_blend()); }
 
 }  // namespace matgraph

@@ -12,9 +12,10 @@ NodeType make_shuffle() {
   NodeType t;
   t.name = "shuffle";
   t.category = "adjustment";
-  t.doc = "Channel Shuffle: each output channel copies one channel of input1 or input2 (grayscale inputs are "
-          "promoted: grey in R, G and B, alpha 1). A channel of an unconnected input2 reads input1's channel in "
-          "the same position.";
+  t.doc =
+      "Channel Shuffle: each output channel copies one channel of input1 or input2 (grayscale inputs are "
+      "promoted: grey in R, G and B, alpha 1). A channel of an unconnected input2 reads input1's channel in "
+      "the same position.";
   t.inputs = {def::input("input1", SlotAccept::Color, "First image (channels 0 to 3)."),
               def::input("input2", SlotAccept::Color, "Second image (channels 4 to 7).", false)};
   t.outputs = {def::output(OutputKindRule::Color, "The assembled RGBA image.")};
@@ -40,8 +41,6 @@ NodeType make_shuffle() {
 
 }  // namespace
 
-MATGRAPH_REGISTER_NODES(filters_channels) {
-  registry.add(make_shuffle());
-}
+MATGRAPH_REGISTER_NODES(filters_channels) { registry.add(make_shuffle()); }
 
 }  // namespace matgraph

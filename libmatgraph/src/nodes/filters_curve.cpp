@@ -45,15 +45,17 @@ NodeType make_curve() {
   NodeType t;
   t.name = "curve";
   t.category = "adjustment";
-  t.doc = "Curve: remaps every value (colour: R, G and B alike; alpha passes through) through a curve given by "
-          "control points, smooth (monotone cubic, no overshoot) or linear between them and constant beyond the "
-          "first and last point. Substance's Bezier handles are not represented: the smooth curve approximates them.";
+  t.doc =
+      "Curve: remaps every value (colour: R, G and B alike; alpha passes through) through a curve given by "
+      "control points, smooth (monotone cubic, no overshoot) or linear between them and constant beyond the "
+      "first and last point. Substance's Bezier handles are not represented: the smooth curve approximates them.";
   t.inputs = {def::input("input1", SlotAccept::Any, "Image to remap.")};
   t.outputs = {def::output(OutputKindRule::FollowInputs, "Remapped image.")};
-  t.params = {def::records("curveluminance", 2, {0, 0, 1, 1}, {0, 0}, {1, 1}, 1, 64,
-                           "Control points: records [x (input value), y (output value)], sorted by x when evaluated "
-                           "(from Substance's curveluminance cells: their `position`)."),
-              def::choice("interpolation", {"linear", "smooth"}, 1, "Between points: linear, or smooth (monotone cubic).")};
+  t.params = {
+      def::records("curveluminance", 2, {0, 0, 1, 1}, {0, 0}, {1, 1}, 1, 64,
+                   "Control points: records [x (input value), y (output value)], sorted by x when evaluated "
+                   "(from Substance's curveluminance cells: their `position`)."),
+      def::choice("interpolation", {"linear", "smooth"}, 1, "Between points: linear, or smooth (monotone cubic).")};
   t.kernel = [](NodeContext& c) {
     at::Tensor img = c.in(0);
     at::Tensor pts = c.f("curveluminance");
@@ -80,9 +82,10 @@ NodeType make_dyngradient() {
   NodeType t;
   t.name = "dyngradient";
   t.category = "adjustment";
-  t.doc = "Gradient Map (dynamic): the gradient is a row (or column) of an image. Each pixel of input1, clamped to "
-          "[0,1], picks the colour at that position along the row at height `coordinate` of input2 (0 and 1 are the "
-          "first and last pixel centres), bilinearly. A horizontal ramp as input2 maps every value to itself.";
+  t.doc =
+      "Gradient Map (dynamic): the gradient is a row (or column) of an image. Each pixel of input1, clamped to "
+      "[0,1], picks the colour at that position along the row at height `coordinate` of input2 (0 and 1 are the "
+      "first and last pixel centres), bilinearly. A horizontal ramp as input2 maps every value to itself.";
   t.inputs = {def::input("input1", SlotAccept::Gray, "Grayscale values to remap."),
               def::input("input2", SlotAccept::Any, "Image holding the gradient along its rows (or columns).")};
   t.outputs = {def::output(OutputKindRule::FollowInputs, "Remapped image, with the kind of input2.")};

@@ -17,23 +17,25 @@ std::pair<at::Tensor, at::Tensor> split_alpha(const at::Tensor& x) {
 at::Tensor join_alpha(const at::Tensor& rgb, const at::Tensor& alpha) {
   if (!alpha.defined()) return rgb;
   const std::int64_t B = std::max(rgb.size(0), alpha.size(0));
-  return at::cat({rgb.expand({B, rgb.size(1), rgb.size(2), rgb.size(3)}),
-                  alpha.expand({B, 1, alpha.size(2), alpha.size(3)})}, 1);
+  return at::cat(
+      {rgb.expand({B, rgb.size(1), rgb.size(2), rgb.size(3)}), alpha.expand({B, 1, alpha.size(2), alpha.size(3)})}, 1);
 }
 
 NodeType make_directionalwarp() {
   NodeType t;
   t.name = "directionalwarp";
   t.category = "filter";
-  t.doc = "Directional Warp: displaces the input along one fixed direction, by an amount that follows a grayscale "
-          "map: out(x) = in(x + intensity x inputintensity(x) / 256 x (cos a, sin a)), a = warpangle turns "
-          "(x in UV, +v down), so a uniform white intensity input shifts the image by intensity pixels of a 256 px map.";
+  t.doc =
+      "Directional Warp: displaces the input along one fixed direction, by an amount that follows a grayscale "
+      "map: out(x) = in(x + intensity x inputintensity(x) / 256 x (cos a, sin a)), a = warpangle turns "
+      "(x in UV, +v down), so a uniform white intensity input shifts the image by intensity pixels of a 256 px map.";
   t.inputs = {def::input("input1", SlotAccept::Any, "Image to warp."),
               def::input("inputintensity", SlotAccept::Gray, "Grayscale map scaling the displacement per pixel.")};
   t.outputs = {def::output(OutputKindRule::FollowInputs, "Warped image.")};
   t.params = {def::real("intensity", 10.0, -1024.0, 1024.0,
                         "Displacement for a white intensity input, in pixels at 256 px (Substance slider 0 to 64)."),
-              def::real("warpangle", 0.0, -8.0, 8.0, "Direction in turns: 0 samples towards +u (the image moves left), 0.25 towards +v.")};
+              def::real("warpangle", 0.0, -8.0, 8.0,
+                        "Direction in turns: 0 samples towards +u (the image moves left), 0.25 towards +v.")};
   t.kernel = [](NodeContext& c) {
     auto [u, v] = ops::uv_grid(c.res, c.options());
     at::Tensor a = c.f4("warpangle") * (2.0 * M_PI);
@@ -47,9 +49,10 @@ NodeType make_dirmotionblur() {
   NodeType t;
   t.name = "dirmotionblur";
   t.category = "filter";
-  t.doc = "Directional Blur: averages the input over a centred segment of length 2 x intensity pixels at 256 px "
-          "along the direction mblurangle (turns); an exact periodic box filter computed in the Fourier domain, "
-          "the same at every resolution.";
+  t.doc =
+      "Directional Blur: averages the input over a centred segment of length 2 x intensity pixels at 256 px "
+      "along the direction mblurangle (turns); an exact periodic box filter computed in the Fourier domain, "
+      "the same at every resolution.";
   t.inputs = {def::input("input1", SlotAccept::Any, "Image to blur.")};
   t.outputs = {def::output(OutputKindRule::FollowInputs, "Blurred image.")};
   t.params = {def::real("intensity", 10.0, 0.0, 256.0, "Half length of the blur segment, in pixels at 256 px."),
@@ -65,9 +68,10 @@ NodeType make_sharpen() {
   NodeType t;
   t.name = "sharpen";
   t.category = "filter";
-  t.doc = "Sharpen (unsharp mask): out = in + 2 intensity (in - blur(in)), the blur a Gaussian of 1 pixel at 256 px "
-          "(so intensity matches Substance's 3x3 Laplacian kernel on a 256 px map, at every resolution); wraps; "
-          "clamped to [0,1]; alpha passes through.";
+  t.doc =
+      "Sharpen (unsharp mask): out = in + 2 intensity (in - blur(in)), the blur a Gaussian of 1 pixel at 256 px "
+      "(so intensity matches Substance's 3x3 Laplacian kernel on a 256 px map, at every resolution); wraps; "
+      "clamped to [0,1]; alpha passes through.";
   t.inputs = {def::input("input1", SlotAccept::Any, "Image to sharpen.")};
   t.outputs = {def::output(OutputKindRule::FollowInputs, "Sharpened image.")};
   t.params = {def::real("intensity", 1.0, 0.0, 64.0, "Strength of the sharpening (0 leaves the image unchanged).")};
@@ -84,16 +88,19 @@ NodeType make_emboss() {
   NodeType t;
   t.name = "emboss";
   t.category = "filter";
-  t.doc = "Emboss: lights the input by the slopes of a height map. For each axis, s = intensity / 256 x l x dh "
-          "(l the light direction (cos, sin) of lightangle turns, dh the height's slope in UV); a positive s adds "
-          "s x highlightcolor, a negative one subtracts |s| x (1 - shadowcolor). Clamped to [0,1]; alpha passes through.";
+  t.doc =
+      "Emboss: lights the input by the slopes of a height map. For each axis, s = intensity / 256 x l x dh "
+      "(l the light direction (cos, sin) of lightangle turns, dh the height's slope in UV); a positive s adds "
+      "s x highlightcolor, a negative one subtracts |s| x (1 - shadowcolor). Clamped to [0,1]; alpha passes through.";
   t.inputs = {def::input("input1", SlotAccept::Any, "Image to light (a uniform grey gives a classic emboss)."),
               def::input("inputgradient", SlotAccept::Gray, "Height map whose slopes catch the light.")};
   t.outputs = {def::output(OutputKindRule::FollowInputs, "Embossed image.")};
   t.params = {def::real("intensity", 5.0, 0.0, 256.0, "Slope multiplier: the light's strength."),
               def::real("lightangle", 0.0, -8.0, 8.0, "Direction of the light in turns (0 along +u, 0.25 along +v)."),
-              def::vec("highlightcolor", {1, 1, 1, 1}, 0.0, 1.0, "Colour added on slopes facing the light (RGBA; grayscale uses the first)."),
-              def::vec("shadowcolor", {0, 0, 0, 0}, 0.0, 1.0, "Colour of slopes facing away: black darkens fully, white not at all.")};
+              def::vec("highlightcolor", {1, 1, 1, 1}, 0.0, 1.0,
+                       "Colour added on slopes facing the light (RGBA; grayscale uses the first)."),
+              def::vec("shadowcolor", {0, 0, 0, 0}, 0.0, 1.0,
+                       "Colour of slopes facing away: black darkens fully, white not at all.")};
   t.kernel = [](NodeContext& c) {
     auto [rgb, alpha] = split_alpha(c.in(0));
     const std::int64_t C = rgb.size(1);

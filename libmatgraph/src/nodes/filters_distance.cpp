@@ -11,20 +11,21 @@ NodeType make_distance() {
   NodeType t;
   t.name = "distance";
   t.category = "filter";
-  t.doc = "Distance: the shapes are the mask's pixels above 0.5. Without a source the output is a linear falloff, "
-          "1 on the shapes to 0 at `distance` from them; with a source, every pixel takes the source's value at its "
-          "nearest shape pixel (Voronoi-like cells), times the falloff (colour: its alpha) when combinedistance is set, "
-          "or the source itself beyond `distance` when not. Distances are periodic (the map tiles) and measured from "
-          "the shapes' edges (half a pixel beyond the last shape pixel centre). The distance field comes from the "
-          "thresholded mask, so the output is differentiable in `distance` and in the source, not in the mask.";
+  t.doc =
+      "Distance: the shapes are the mask's pixels above 0.5. Without a source the output is a linear falloff, "
+      "1 on the shapes to 0 at `distance` from them; with a source, every pixel takes the source's value at its "
+      "nearest shape pixel (Voronoi-like cells), times the falloff (colour: its alpha) when combinedistance is set, "
+      "or the source itself beyond `distance` when not. Distances are periodic (the map tiles) and measured from "
+      "the shapes' edges (half a pixel beyond the last shape pixel centre). The distance field comes from the "
+      "thresholded mask, so the output is differentiable in `distance` and in the source, not in the mask.";
   t.inputs = {def::input("mask", SlotAccept::Gray, "Grayscale mask whose pixels above 0.5 are the shapes."),
               def::input("source", SlotAccept::Any, "Optional image whose values spread from the shapes.", false)};
   t.outputs = {def::output(OutputKindRule::FollowInputs, "Falloff (grayscale) or the spread source.")};
-  t.params = {def::real("distance", 10.0, 0.0, 256.0,
-                        "Reach of the falloff, in pixels at 256 px (256 spans the whole tile)."),
-              def::boolean("combinedistance", true,
-                           "With a source: true multiplies it by the falloff; false keeps the spread source up to "
-                           "`distance` and the source itself beyond.")};
+  t.params = {
+      def::real("distance", 10.0, 0.0, 256.0, "Reach of the falloff, in pixels at 256 px (256 spans the whole tile)."),
+      def::boolean("combinedistance", true,
+                   "With a source: true multiplies it by the falloff; false keeps the spread source up to "
+                   "`distance` and the source itself beyond.")};
   t.kernel = [](NodeContext& c) {
     at::Tensor mask = c.in(0);
     ops::DistanceField df = ops::distance_transform_wrap(mask.detach() > 0.5);
@@ -48,8 +49,9 @@ NodeType make_distance() {
     } else if (C == 1) {
       out = spread * fall;
     } else {
-      out = at::cat({spread.narrow(1, 0, 3).expand({std::max(B, fall.size(0)), 3, c.res, c.res}),
-                     spread.narrow(1, 3, 1) * fall}, 1);
+      out = at::cat(
+          {spread.narrow(1, 0, 3).expand({std::max(B, fall.size(0)), 3, c.res, c.res}), spread.narrow(1, 3, 1) * fall},
+          1);
     }
     c.outputs = {out};
   };
@@ -58,8 +60,6 @@ NodeType make_distance() {
 
 }  // namespace
 
-MATGRAPH_REGISTER_NODES(filters_distance) {
-  registry.add(make_distance());
-}
+MATGRAPH_REGISTER_NODES(filters_distance) { registry.add(make_distance()); }
 
 }  // namespace matgraph

@@ -11,8 +11,9 @@ NodeType make_blur() {
   NodeType t;
   t.name = "blur";
   t.category = "filter";
-  t.doc = "Gaussian blur with wrap-around; intensity is the blur radius (two standard deviations) in pixels "
-          "of a 256 px map, like Substance's other length parameters (the same fraction of the tile at every resolution).";
+  t.doc =
+      "Gaussian blur with wrap-around; intensity is the blur radius (two standard deviations) in pixels "
+      "of a 256 px map, like Substance's other length parameters (the same fraction of the tile at every resolution).";
   t.inputs = {def::input("input1", SlotAccept::Any, "Image to blur.")};
   t.outputs = {def::output(OutputKindRule::FollowInputs, "Blurred image.")};
   t.params = {def::real("intensity", 10.0, 0.0, 256.0, "Blur radius: two standard deviations, in pixels at 256 px.")};
@@ -24,18 +25,23 @@ NodeType make_transformation() {
   NodeType t;
   t.name = "transformation";
   t.category = "filter";
-  t.doc = "Transform 2D: out(x) = in(matrix22 (x - 0.5 - offset) + 0.5) for x in UV. A matrix of 2 I repeats "
-          "the image twice; a rotation matrix turns it. Outside the tile the image repeats or takes mattecolor.";
+  t.doc =
+      "Transform 2D: out(x) = in(matrix22 (x - 0.5 - offset) + 0.5) for x in UV. A matrix of 2 I repeats "
+      "the image twice; a rotation matrix turns it. Outside the tile the image repeats or takes mattecolor.";
   t.inputs = {def::input("input1", SlotAccept::Any, "Image to transform.")};
   t.outputs = {def::output(OutputKindRule::FollowInputs, "Transformed image.")};
-  t.params = {def::vec("matrix22", {1, 0, 0, 1}, -256.0, 256.0, "Sampling matrix [a b; c d] (row major) applied to output UV."),
-              def::vec("offset", {0, 0}, -16.0, 16.0, "Translation of the image in UV."),
-              def::choice("tiling", {"none", "horizontal", "vertical", "both"}, 3, "Directions in which the image repeats."),
-              def::choice("filtering", {"bilinear", "nearest"}, 0, "Sampling filter."),
-              def::vec("mattecolor", {0, 0, 0, 0}, 0.0, 1.0, "Colour outside the image where it does not repeat (first component for grayscale)."),
-              def::choice("mipmapmode", {"auto", "manual"}, 0,
-                          "auto: prefilter the input when the matrix shrinks it (no aliasing); manual: prefilter by manualmiplevel."),
-              def::integer("manualmiplevel", 0, 0, 12, "manual mipmapmode: blur the input as mip level N would (2^N pixels at 512 px).")};
+  t.params = {
+      def::vec("matrix22", {1, 0, 0, 1}, -256.0, 256.0, "Sampling matrix [a b; c d] (row major) applied to output UV."),
+      def::vec("offset", {0, 0}, -16.0, 16.0, "Translation of the image in UV."),
+      def::choice("tiling", {"none", "horizontal", "vertical", "both"}, 3, "Directions in which the image repeats."),
+      def::choice("filtering", {"bilinear", "nearest"}, 0, "Sampling filter."),
+      def::vec("mattecolor", {0, 0, 0, 0}, 0.0, 1.0,
+               "Colour outside the image where it does not repeat (first component for grayscale)."),
+      def::choice(
+          "mipmapmode", {"auto", "manual"}, 0,
+          "auto: prefilter the input when the matrix shrinks it (no aliasing); manual: prefilter by manualmiplevel."),
+      def::integer("manualmiplevel", 0, 0, 12,
+                   "manual mipmapmode: blur the input as mip level N would (2^N pixels at 512 px).")};
   t.kernel = [](NodeContext& c) {
     at::Tensor img = c.in(0);
     {
@@ -79,8 +85,9 @@ NodeType make_warp() {
   NodeType t;
   t.name = "warp";
   t.category = "filter";
-  t.doc = "Displaces the input along the gradient of a grayscale map: offset = intensity x grad(inputgradient) / 256 "
-          "(gradient in UV units, so the warp is the same at every resolution).";
+  t.doc =
+      "Displaces the input along the gradient of a grayscale map: offset = intensity x grad(inputgradient) / 256 "
+      "(gradient in UV units, so the warp is the same at every resolution).";
   t.inputs = {def::input("input1", SlotAccept::Any, "Image to warp."),
               def::input("inputgradient", SlotAccept::Gray, "Grayscale map whose slopes drive the displacement.")};
   t.outputs = {def::output(OutputKindRule::FollowInputs, "Warped image.")};
@@ -98,11 +105,13 @@ NodeType make_normal() {
   NodeType t;
   t.name = "normal";
   t.category = "filter";
-  t.doc = "Height to tangent-space normal map (Sobel slopes): n = normalize(-s dh/du, -s dh/dv, 1) with "
-          "s = intensity / 64, stored as n / 2 + 0.5; DirectX convention unless inversedy.";
+  t.doc =
+      "Height to tangent-space normal map (Sobel slopes): n = normalize(-s dh/du, -s dh/dv, 1) with "
+      "s = intensity / 64, stored as n / 2 + 0.5; DirectX convention unless inversedy.";
   t.inputs = {def::input("input1", SlotAccept::Gray, "Height map.")};
   t.outputs = {def::output(OutputKindRule::Color, "Normal map (RGB; alpha 1 or the height).")};
-  t.params = {def::real("intensity", 1.0, 0.0, 256.0, "Slope scale: 1 tilts a height step of 1 over 1/64 of the tile to 45 degrees."),
+  t.params = {def::real("intensity", 1.0, 0.0, 256.0,
+                        "Slope scale: 1 tilts a height step of 1 over 1/64 of the tile to 45 degrees."),
               def::boolean("inversedy", false, "false: DirectX (green down); true: OpenGL (green up)."),
               def::boolean("input2alpha", false, "Store the height in the alpha channel.")};
   t.kernel = [](NodeContext& c) {

@@ -11,8 +11,9 @@ NodeType make_levels() {
   NodeType t;
   t.name = "levels";
   t.category = "adjustment";
-  t.doc = "Remaps values per channel: [levelinlow, levelinhigh] to [leveloutlow, levelouthigh], with levelinmid "
-          "the input that maps to mid grey (a gamma curve). Grayscale images use the first component.";
+  t.doc =
+      "Remaps values per channel: [levelinlow, levelinhigh] to [leveloutlow, levelouthigh], with levelinmid "
+      "the input that maps to mid grey (a gamma curve). Grayscale images use the first component.";
   t.inputs = {def::input("input1", SlotAccept::Any, "Image to adjust.")};
   t.outputs = {def::output(OutputKindRule::FollowInputs, "Adjusted image.")};
   t.params = {def::vec("levelinlow", {0, 0, 0, 0}, 0.0, 1.0, "Input black point per channel (RGBA)."),
@@ -27,7 +28,8 @@ NodeType make_levels() {
     at::Tensor mid = at::clamp(ops::per_channel(c, "levelinmid", C), 1e-3, 1.0 - 1e-3);
     at::Tensor span = hi - lo;
     // Keep the sign of the span (inverted levels are allowed) but never divide by ~0.
-    span = at::where(at::abs(span) < 1e-4, at::where(span < 0, at::full_like(span, -1e-4), at::full_like(span, 1e-4)), span);
+    span = at::where(at::abs(span) < 1e-4, at::where(span < 0, at::full_like(span, -1e-4), at::full_like(span, 1e-4)),
+                     span);
     at::Tensor tn = at::clamp((x - lo) / span, 0.0, 1.0);
     at::Tensor gamma = std::log(0.5) / at::log(mid);  // mid -> 0.5
     at::Tensor tg = at::pow(tn + 1e-12, gamma);
@@ -43,8 +45,9 @@ std::array<at::Tensor, 3> rgb_to_hsl(const at::Tensor& rgb) {
   at::Tensor l = (mx + mn) * 0.5, d = mx - mn;
   at::Tensor dd = at::clamp(d, 1e-7, 1e9);
   at::Tensor s = at::where(d < 1e-7, at::zeros_like(d), d / at::clamp(1.0 - at::abs(2.0 * l - 1.0), 1e-7, 1e9));
-  at::Tensor h = at::where(mx == r, at::remainder((g - b) / dd, 6.0),
-                           at::where(mx == g, (b - r) / dd + 2.0, (r - g) / dd + 4.0)) / 6.0;
+  at::Tensor h =
+      at::where(mx == r, at::remainder((g - b) / dd, 6.0), at::where(mx == g, (b - r) / dd + 2.0, (r - g) / dd + 4.0)) /
+      6.0;
   h = at::where(d < 1e-7, at::zeros_like(h), h);
   return {h, at::clamp(s, 0.0, 1.0), l};
 }
@@ -65,16 +68,19 @@ NodeType make_hsl() {
   t.doc = "Shifts hue, saturation and lightness; 0.5 leaves each unchanged. Alpha passes through.";
   t.inputs = {def::input("input1", SlotAccept::Color, "Colour image (a grayscale one is promoted).")};
   t.outputs = {def::output(OutputKindRule::Color, "Adjusted colour image.")};
-  t.params = {def::real("hue", 0.5, 0.0, 1.0, "Hue rotation: 2 (hue - 0.5) of a full turn, so 0, 0.5 and 1 leave the hue unchanged."),
-              def::real("saturation", 0.5, 0.0, 1.0, "Saturation offset: adds 2 (saturation - 0.5), clamped to [0, 1]."),
-              def::real("luminosity", 0.5, 0.0, 1.0, "Lightness offset: adds 2 (luminosity - 0.5), clamped to [0, 1].")};
+  t.params = {
+      def::real("hue", 0.5, 0.0, 1.0,
+                "Hue rotation: 2 (hue - 0.5) of a full turn, so 0, 0.5 and 1 leave the hue unchanged."),
+      def::real("saturation", 0.5, 0.0, 1.0, "Saturation offset: adds 2 (saturation - 0.5), clamped to [0, 1]."),
+      def::real("luminosity", 0.5, 0.0, 1.0, "Lightness offset: adds 2 (luminosity - 0.5), clamped to [0, 1].")};
   t.kernel = [](NodeContext& c) {
     at::Tensor x = c.in(0);
     auto [h, s, l] = rgb_to_hsl(x.narrow(1, 0, 3));
     // Substance's reading (as DiffMat's, which was checked against it): every offset is
     // 2 (value - 0.5), the hue's in turns, so hue 0 and 1 are full turns (Substance Source graphs
     // drive hue as hue_shift x 0.5 with hue_shift defaulting to 0).
-    at::Tensor dh = (c.f4("hue") - 0.5) * 2.0, ds = (c.f4("saturation") - 0.5) * 2.0, dl = (c.f4("luminosity") - 0.5) * 2.0;
+    at::Tensor dh = (c.f4("hue") - 0.5) * 2.0, ds = (c.f4("saturation") - 0.5) * 2.0,
+               dl = (c.f4("luminosity") - 0.5) * 2.0;
     h = h + dh;
     s = at::clamp(s + ds, 0.0, 1.0);
     l = at::clamp(l + dl, 0.0, 1.0);
@@ -89,11 +95,14 @@ NodeType make_gradient_map() {
   t.category = "adjustment";
   t.doc = "Gradient map: replaces each grey level by the colour of a gradient defined by keys (position, RGBA).";
   t.inputs = {def::input("input1", SlotAccept::Gray, "Grayscale image whose values index the gradient.")};
-  t.outputs = {def::output(OutputKindRule::ColorSwitch, "Colour (or, with colorswitch off, the keys' first component).")};
-  t.params = {def::records("gradientrgba", 5, {0, 0, 0, 0, 1, 1, 1, 1, 1, 1}, {0, 0, 0, 0, 0}, {1, 1, 1, 1, 1}, 0, 64,
-                           "Gradient keys: [position, r, g, b, a] each; sorted by position when evaluated; none gives black."),
-              def::boolean("colorswitch", true, "true: colour output; false: grayscale output."),
-              def::choice("interpmode", {"none", "linear"}, 1, "linear interpolates between keys; none holds each key's colour up to the next key.")};
+  t.outputs = {
+      def::output(OutputKindRule::ColorSwitch, "Colour (or, with colorswitch off, the keys' first component).")};
+  t.params = {
+      def::records("gradientrgba", 5, {0, 0, 0, 0, 1, 1, 1, 1, 1, 1}, {0, 0, 0, 0, 0}, {1, 1, 1, 1, 1}, 0, 64,
+                   "Gradient keys: [position, r, g, b, a] each; sorted by position when evaluated; none gives black."),
+      def::boolean("colorswitch", true, "true: colour output; false: grayscale output."),
+      def::choice("interpmode", {"none", "linear"}, 1,
+                  "linear interpolates between keys; none holds each key's colour up to the next key.")};
   t.kernel = [](NodeContext& c) {
     at::Tensor x = c.in(0);  // B x 1 x H x W
     at::Tensor keys = c.f("gradientrgba");
@@ -132,7 +141,8 @@ NodeType make_grayscale() {
   t.doc = "Converts a colour image to grayscale as a weighted sum of its channels.";
   t.inputs = {def::input("input1", SlotAccept::Color, "Colour image.")};
   t.outputs = {def::output(OutputKindRule::Gray, "Grayscale image, clamped to [0,1].")};
-  t.params = {def::vec("channelsweights", {1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0, 0.0}, 0.0, 1.0, "Weights of R, G, B and A.")};
+  t.params = {
+      def::vec("channelsweights", {1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0, 0.0}, 0.0, 1.0, "Weights of R, G, B and A.")};
   t.kernel = [](NodeContext& c) { c.outputs = {at::clamp(ops::to_gray(c.in(0), c.f("channelsweights")), 0.0, 1.0)}; };
   return t;
 }

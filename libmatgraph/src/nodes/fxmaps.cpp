@@ -37,17 +37,20 @@ NodeType make_fxmaps() {
   NodeType t;
   t.name = "fxmaps";
   t.category = "generator";
-  t.doc = "FX-Map. In Substance an FX-map is programmable (an embedded graph of Quadrant, Iterate and Switch "
-          "nodes that splat patterns); matgraph cannot run that graph, so this node is a fallback that approximates "
-          "the common fractal FX-map: a fractal noise whose octave k has amplitude hurst^k, times opacitymult, "
-          "inside the renderroi rectangle (black outside). Colour mode gives three independent noises in RGB.";
-  t.outputs = {def::output(OutputKindRule::ColorSwitch, "Noise in [0,1]: colour (alpha 1 inside renderroi) or grayscale.")};
-  t.params = {def::boolean("colorswitch", true, "true: colour output; false: grayscale output."),
-              def::real("hurst", 1.0, 0.0, 1.0,
-                        "Roughness: amplitude ratio between successive octaves (1 keeps every octave, lower is smoother)."),
-              def::real("opacitymult", 1.0, 0.0, 32.0, "Opacity multiplier of the patterns: scales the noise (clamped to 1)."),
-              def::vec("renderroi", {0, 1, 0, 1}, 0.0, 1.0, "Region drawn: left, right, top, bottom in UV (black outside)."),
-              def::randomseed()};
+  t.doc =
+      "FX-Map. In Substance an FX-map is programmable (an embedded graph of Quadrant, Iterate and Switch "
+      "nodes that splat patterns); matgraph cannot run that graph, so this node is a fallback that approximates "
+      "the common fractal FX-map: a fractal noise whose octave k has amplitude hurst^k, times opacitymult, "
+      "inside the renderroi rectangle (black outside). Colour mode gives three independent noises in RGB.";
+  t.outputs = {
+      def::output(OutputKindRule::ColorSwitch, "Noise in [0,1]: colour (alpha 1 inside renderroi) or grayscale.")};
+  t.params = {
+      def::boolean("colorswitch", true, "true: colour output; false: grayscale output."),
+      def::real("hurst", 1.0, 0.0, 1.0,
+                "Roughness: amplitude ratio between successive octaves (1 keeps every octave, lower is smoother)."),
+      def::real("opacitymult", 1.0, 0.0, 32.0, "Opacity multiplier of the patterns: scales the noise (clamped to 1)."),
+      def::vec("renderroi", {0, 1, 0, 1}, 0.0, 1.0, "Region drawn: left, right, top, bottom in UV (black outside)."),
+      def::randomseed()};
   t.uses_seed = true;
   t.kernel = [](NodeContext& c) {
     at::Tensor hurst = c.f4("hurst"), op = c.f4("opacitymult");
@@ -70,8 +73,6 @@ NodeType make_fxmaps() {
 
 }  // namespace
 
-MATGRAPH_REGISTER_NODES(fxmaps) {
-  registry.add(make_fxmaps());
-}
+MATGRAPH_REGISTER_NODES(fxmaps) { registry.add(make_fxmaps()); }
 
 }  // namespace matgraph

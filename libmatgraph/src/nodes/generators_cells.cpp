@@ -11,16 +11,18 @@ NodeType make_voronoi() {
   NodeType t;
   t.name = "voronoi";
   t.category = "generator";
-  t.doc = "Periodic cellular noise: one jittered feature point per cell of a `scale` x `scale` grid; "
-          "outputs distances to the nearest points or a random grey per cell.";
+  t.doc =
+      "Periodic cellular noise: one jittered feature point per cell of a `scale` x `scale` grid; "
+      "outputs distances to the nearest points or a random grey per cell.";
   t.outputs = {def::output(OutputKindRule::Gray, "Cell pattern in [0,1].")};
-  t.params = {def::integer("scale", 8, 1, 128, "Cells across the tile."),
-              def::real("disorder", 1.0, 0.0, 1.0, "Jitter of the feature points: 0 is a regular grid, 1 fully random."),
-              def::choice("mode", {"f1", "f2", "borders", "cells"}, 0,
-                          "f1: distance to the nearest point; f2: to the second nearest; borders: f2 - f1 "
-                          "(dark cell borders); cells: a random grey per cell."),
-              def::real("contrast", 1.0, 0.0, 4.0, "Multiplies the distances (in cell units) before clamping to [0,1]."),
-              def::randomseed()};
+  t.params = {
+      def::integer("scale", 8, 1, 128, "Cells across the tile."),
+      def::real("disorder", 1.0, 0.0, 1.0, "Jitter of the feature points: 0 is a regular grid, 1 fully random."),
+      def::choice("mode", {"f1", "f2", "borders", "cells"}, 0,
+                  "f1: distance to the nearest point; f2: to the second nearest; borders: f2 - f1 "
+                  "(dark cell borders); cells: a random grey per cell."),
+      def::real("contrast", 1.0, 0.0, 4.0, "Multiplies the distances (in cell units) before clamping to [0,1]."),
+      def::randomseed()};
   t.uses_seed = true;
   t.kernel = [](NodeContext& c) {
     const std::int64_t R = c.res;
@@ -42,8 +44,6 @@ NodeType make_voronoi() {
 
 }  // namespace
 
-MATGRAPH_REGISTER_NODES(generators_cells) {
-  registry.add(make_voronoi());
-}
+MATGRAPH_REGISTER_NODES(generators_cells) { registry.add(make_voronoi()); }
 
 }  // namespace matgraph

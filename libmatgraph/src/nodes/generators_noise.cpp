@@ -9,7 +9,8 @@ namespace {
 
 // Lattice gradient angles for one noise layer: a seeded random angle per lattice point, turned by
 // `disorder` times a second seeded random angle, so disorder moves the pattern continuously.
-at::Tensor lattice_angles(std::int64_t seed, std::int64_t cells, const at::Tensor& disorder, const at::TensorOptions& o) {
+at::Tensor lattice_angles(std::int64_t seed, std::int64_t cells, const at::Tensor& disorder,
+                          const at::TensorOptions& o) {
   at::Tensor base = ops::uniform_tensor(seed, {1, cells * cells}, o) * (2.0 * M_PI);
   at::Tensor turn = ops::uniform_tensor(seed ^ 0x5bd1e995, {1, cells * cells}, o) * (2.0 * M_PI);
   return base + disorder.view({-1, 1}) * turn;
@@ -25,7 +26,8 @@ NodeType make_perlin() {
   t.doc = "Periodic gradient (Perlin) noise: smooth random bumps on a square lattice of `scale` cells per tile.";
   t.outputs = {def::output(OutputKindRule::Gray, "Noise in [0,1], mean about 0.5.")};
   t.params = {def::integer("scale", 32, 1, 256, "Lattice cells across the tile: higher is finer noise."),
-              def::real("disorder", 0.0, 0.0, 256.0, "Turns every lattice gradient by a random amount: moves the pattern continuously."),
+              def::real("disorder", 0.0, 0.0, 256.0,
+                        "Turns every lattice gradient by a random amount: moves the pattern continuously."),
               def::randomseed()};
   t.uses_seed = true;
   t.kernel = [](NodeContext& c) {
@@ -43,10 +45,12 @@ NodeType make_fractal_sum() {
   t.doc = "Fractal sum of Perlin noise octaves: octave k has 2^k cells per tile and amplitude roughness^(k - min).";
   t.outputs = {def::output(OutputKindRule::Gray, "Fractal noise in [0,1], mean about 0.5.")};
   t.params = {def::integer("MinLevel", 1, 0, 12, "Coarsest octave (2^MinLevel cells per tile)."),
-              def::integer("MaxLevel", 8, 0, 12, "Finest octave (2^MaxLevel cells per tile); octaves finer than 4 pixels fade out."),
-              def::real("Roughness", 0.5, 0.0, 4.0, "Amplitude ratio between successive octaves: higher keeps more fine detail (above 1 the finest octaves dominate)."),
-              def::real("GlobalOpacity", 1.0, 0.0, 4.0, "Contrast of the result around mid grey."),
-              def::randomseed()};
+              def::integer("MaxLevel", 8, 0, 12,
+                           "Finest octave (2^MaxLevel cells per tile); octaves finer than 4 pixels fade out."),
+              def::real("Roughness", 0.5, 0.0, 4.0,
+                        "Amplitude ratio between successive octaves: higher keeps more fine detail (above 1 the finest "
+                        "octaves dominate)."),
+              def::real("GlobalOpacity", 1.0, 0.0, 4.0, "Contrast of the result around mid grey."), def::randomseed()};
   t.uses_seed = true;
   t.kernel = [](NodeContext& c) {
     std::int64_t lo = c.i("MinLevel"), hi = std::max(lo, c.i("MaxLevel"));
@@ -60,7 +64,8 @@ NodeType make_fractal_sum() {
       const double band = std::clamp((px - 2.0) / 2.0, 0.0, 1.0);
       if (band <= 0.0) break;
       at::Tensor amp = at::pow(rough, static_cast<double>(k - lo));
-      at::Tensor n = ops::perlin(c.res, cells, lattice_angles(c.seed() + 7919 * k, cells, zero_d, c.options()), c.options());
+      at::Tensor n =
+          ops::perlin(c.res, cells, lattice_angles(c.seed() + 7919 * k, cells, zero_d, c.options()), c.options());
       at::Tensor term = n * amp * band;
       sum = sum.defined() ? sum + term : term;
     }

@@ -15,7 +15,8 @@ NodeType make_uniform() {
   t.category = "generator";
   t.doc = "A uniform colour or grey level.";
   t.outputs = {def::output(OutputKindRule::ColorSwitch, "The colour (RGBA) or, with colorswitch off, the grey level.")};
-  t.params = {def::vec("outputcolor", {0.5, 0.5, 0.5, 1.0}, 0.0, 1.0, "RGBA colour; a grayscale output takes the first component."),
+  t.params = {def::vec("outputcolor", {0.5, 0.5, 0.5, 1.0}, 0.0, 1.0,
+                       "RGBA colour; a grayscale output takes the first component."),
               def::boolean("colorswitch", true, "true: colour output; false: grayscale output.")};
   t.kernel = [](NodeContext& c) {
     at::Tensor col = c.f("outputcolor");  // (B, 4)
@@ -32,7 +33,8 @@ NodeType make_gradient_linear() {
   t.doc = "A linear ramp from 0 to 1 repeated `Tiling` times across the tile.";
   t.outputs = {def::output(OutputKindRule::Gray, "The ramp.")};
   t.params = {def::integer("Tiling", 1, 1, 64, "Number of ramps across the tile."),
-              def::integer("rotation", 0, 0, 3, "Quarter turns: 0 ramps left to right, 1 top to bottom, 2 right to left, 3 bottom to top.")};
+              def::integer("rotation", 0, 0, 3,
+                           "Quarter turns: 0 ramps left to right, 1 top to bottom, 2 right to left, 3 bottom to top.")};
   t.kernel = [](NodeContext& c) {
     auto [u, v] = ops::uv_grid(c.res, c.options());
     const double n = static_cast<double>(c.i("Tiling"));
@@ -54,8 +56,8 @@ NodeType make_gradient_linear() {
 
 // --- tile_generator ----------------------------------------------------------------------------
 
-const std::vector<std::string> kPatterns = {"image_input", "square", "disc", "paraboloid", "bell", "gaussian",
-                                            "thorn", "pyramid", "brick", "gradation", "waves", "half_bell",
+const std::vector<std::string> kPatterns = {"image_input", "square",   "disc",    "paraboloid", "bell",  "gaussian",
+                                            "thorn",       "pyramid",  "brick",   "gradation",  "waves", "half_bell",
                                             "ridged_bell", "crescent", "capsule", "cone"};
 
 // The pattern's height at tile-local position q (each axis -1..1 across the pattern box).
@@ -111,63 +113,76 @@ NodeType make_tile_generator() {
   NodeType t;
   t.name = "tile_generator";
   t.category = "generator";
-  t.doc = "Repeats a pattern on an Nb_X x Nb_Y grid, with row offset (bricks), interstice, random size, "
-          "position, rotation, luminance and masking per tile, blended by add, max or copy. Approximation: "
-          "Substance's sizing modes are reduced to the interstice mode and the random distributions are matgraph's own.";
+  t.doc =
+      "Repeats a pattern on an Nb_X x Nb_Y grid, with row offset (bricks), interstice, random size, "
+      "position, rotation, luminance and masking per tile, blended by add, max or copy. Approximation: "
+      "Substance's sizing modes are reduced to the interstice mode and the random distributions are matgraph's own.";
   t.inputs = {def::input("Pattern_Input", SlotAccept::Gray,
                          "Custom pattern image, stretched over each tile when Pattern_Type is image_input.", false)};
   t.outputs = {def::output(OutputKindRule::Gray, "The tiled patterns on a black background.")};
   t.params = {
-      def::integer("Nb_X", 4, 1, 512, "Tiles across."),
-      def::integer("Nb_Y", 4, 1, 512, "Tiles down."),
+      def::integer("Nb_X", 4, 1, 512, "Tiles across."), def::integer("Nb_Y", 4, 1, 512, "Tiles down."),
       def::choice("Pattern_Type", kPatterns, 1, "Shape of every tile."),
       def::real("Scale", 1.0, 0.0, 10.0, "Size of every pattern relative to its cell (after the interstice)."),
       def::vec("Interstice", {0.0, 0.0, 0.0, 0.0}, -32.0, 1.0,
-               "Gap between patterns as a fraction of the cell: x, random extra x gap, y, random extra y gap (negative: overlap)."),
+               "Gap between patterns as a fraction of the cell: x, random extra x gap, y, random extra y gap "
+               "(negative: overlap)."),
       def::vec("Middle_Size", {0.0, 0.0}, 0.0, 4.0, "Extra width and height of the patterns on odd rows (relative)."),
-      def::vec("Pattern_Specific", {0.0, 0.0}, 0.0, 1.0, "Shape-specific: first element is the bevel width of square and brick, relative to the pattern's half size."),
+      def::vec(
+          "Pattern_Specific", {0.0, 0.0}, 0.0, 1.0,
+          "Shape-specific: first element is the bevel width of square and brick, relative to the pattern's half size."),
       def::real("Offset", 0.0, -10.0, 10.0, "Horizontal shift of every other row, in cells (0.5 for a brick bond)."),
       def::real("Offset_Random", 0.0, 0.0, 1.0, "Random horizontal shift of each row, in cells."),
       def::integer("Offset_Random_Seed", 0, 0, 100000, "Seed of the random row shifts."),
       def::boolean("Vertical_Offset", false, "Shift columns instead of rows (the layout transposed)."),
       def::vec("Global_Offset", {0.0, 0.0}, -1.0, 1.0, "Shift of the whole pattern, in UV."),
-      def::vec("Position_Random", {0.0, 0.0}, 0.0, 10.0, "Random shift of each tile horizontally and vertically (10: half a cell either way)."),
+      def::vec("Position_Random", {0.0, 0.0}, 0.0, 10.0,
+               "Random shift of each tile horizontally and vertically (10: half a cell either way)."),
       def::real("ScaleVariation", 0.0, 0.0, 1.0, "Random shrink of each tile."),
       def::integer("ScaleVariation_Seed", 0, 0, 100000, "Seed of the random shrink."),
       def::real("Free_Rotation", 0.0, -360.0, 360.0, "Rotation of every pattern, in degrees."),
-      def::real("Free_Rotation_Random", 0.0, 0.0, 360.0, "Random extra rotation of each pattern, up to this many degrees."),
+      def::real("Free_Rotation_Random", 0.0, 0.0, 360.0,
+                "Random extra rotation of each pattern, up to this many degrees."),
       def::integer("Fixed_Rotation", 0, 0, 3, "Quarter turns of every pattern."),
       def::real("Fixed_Rotation_Random", 0.0, 0.0, 1.0, "Share of the patterns turned by one more quarter turn."),
       def::boolean("QuincunxFlip", false, "Mirror the patterns of odd rows horizontally."),
       def::vec("Luminance_Variation-Contrast", {0.0, 0.0}, 0.0, 4.0,
-               "Random darkening of each tile (amount) and the contrast of the random values (0: uniform, 1: mostly extremes)."),
-      def::boolean("LuminanceByNumber", false, "Luminance follows the tile number (first tile dark, last bright) instead of a random value."),
-      def::boolean("LuminanceByScaleVariation", false, "Luminance follows the random shrink: smaller tiles are darker."),
+               "Random darkening of each tile (amount) and the contrast of the random values (0: uniform, 1: mostly "
+               "extremes)."),
+      def::boolean("LuminanceByNumber", false,
+                   "Luminance follows the tile number (first tile dark, last bright) instead of a random value."),
+      def::boolean("LuminanceByScaleVariation", false,
+                   "Luminance follows the random shrink: smaller tiles are darker."),
       def::real("RandomMask", 0.0, 0.0, 1.0, "Share of the tiles hidden at random."),
       def::boolean("CheckerMask", false, "Hide every other tile in a checker."),
       def::boolean("HorizontalMask", false, "Hide every other row."),
       def::boolean("VerticalMask", false, "Hide every other column."),
-      def::choice("BlendingMode", kBlend, 1,
-                  "How overlapping tiles combine: sum (clamped), maximum, the later tile covers, or add_sub "
-                  "(Approximation: the fourth mode taken as tiles brighter than mid grey adding, darker ones subtracting)."),
+      def::choice(
+          "BlendingMode", kBlend, 1,
+          "How overlapping tiles combine: sum (clamped), maximum, the later tile covers, or add_sub "
+          "(Approximation: the fourth mode taken as tiles brighter than mid grey adding, darker ones subtracting)."),
       def::boolean("reverse_rendering_order", false, "Draw the tiles in reverse order (matters for copy)."),
       def::real("GlobalOpacity", 1.0, 0.0, 1.0, "Multiplies every tile's luminance."),
       // Identifiers of older versions of Substance's tile generator (kept so that older graphs import).
       def::integer("x_amount", 0, 0, 512, "Older identifier of Nb_X (0: use Nb_X)."),
       def::integer("y_amount", 0, 0, 512, "Older identifier of Nb_Y (0: use Nb_Y)."),
-      def::choice("pattern", kLegacyPatterns, 16, "Older identifier of Pattern_Type (from_Pattern_Type: use Pattern_Type)."),
+      def::choice("pattern", kLegacyPatterns, 16,
+                  "Older identifier of Pattern_Type (from_Pattern_Type: use Pattern_Type)."),
       def::real("scale", 1.0, 0.0, 10.0, "Older identifier of Scale (the two multiply)."),
       def::vec("interstice", {0.0, 0.0, 0.0, 0.0}, -32.0, 1.0, "Older identifier of Interstice (the two add up)."),
       def::real("position_offset", 0.0, -10.0, 10.0, "Older identifier of Offset (the two add up)."),
       def::real("position_offset_random", 0.0, 0.0, 1.0, "Older identifier of Offset_Random (the two add up)."),
       def::integer("offset_random_seed", 0, 0, 100000, "Older identifier of Offset_Random_Seed (the two add up)."),
-      def::vec("position_random", {0.0, 0.0}, 0.0, 1.0, "Older Position_Random, in cells (1 here is 10 there; the two add up)."),
-      def::real("luminance_random", 0.0, 0.0, 1.0, "Older identifier of the luminance variation amount (the two add up)."),
+      def::vec("position_random", {0.0, 0.0}, 0.0, 1.0,
+               "Older Position_Random, in cells (1 here is 10 there; the two add up)."),
+      def::real("luminance_random", 0.0, 0.0, 1.0,
+                "Older identifier of the luminance variation amount (the two add up)."),
       def::vec("pattern_specific", {0.0, 0.0}, 0.0, 1.0, "Older identifier of Pattern_Specific (the two add up)."),
       def::real("scale_random", 0.0, 0.0, 1.0, "Older identifier of ScaleVariation (the two add up)."),
       def::integer("scale_random_Seed", 0, 0, 100000, "Older identifier of ScaleVariation_Seed (the two add up)."),
       def::real("random_mask", 0.0, 0.0, 1.0, "Older identifier of RandomMask (the two add up)."),
-      def::choice("blending_mode", kLegacyBlend, 4, "Older identifier of BlendingMode (from_BlendingMode: use BlendingMode)."),
+      def::choice("blending_mode", kLegacyBlend, 4,
+                  "Older identifier of BlendingMode (from_BlendingMode: use BlendingMode)."),
       def::boolean("vertical_offset", false, "Older identifier of Vertical_Offset (either turns it on)."),
       def::randomseed()};
   t.uses_seed = true;
@@ -183,7 +198,9 @@ NodeType make_tile_generator() {
     const double px = 1.0 / static_cast<double>(R), fnx = static_cast<double>(nx), fny = static_cast<double>(ny);
     const std::int64_t n = nx * ny, seed = c.seed();
     // A parameter with its older identifier added (both B x width).
-    auto both = [&](const std::string& name, const std::string& old, double old_factor = 1.0) { return c.f(name) + c.f(old) * old_factor; };
+    auto both = [&](const std::string& name, const std::string& old, double old_factor = 1.0) {
+      return c.f(name) + c.f(old) * old_factor;
+    };
     auto comp = [&](const std::string& name, int i) {
       const int j = vertical ? (i ^ 1) : i;
       at::Tensor v = c.f(name);
@@ -192,7 +209,8 @@ NodeType make_tile_generator() {
     };
     auto table = [&](std::int64_t s, std::int64_t count) { return ops::uniform_tensor(s, {1, count}, o); };
     at::Tensor rnd_x = table(seed, n) - 0.5, rnd_y = table(seed + 1, n) - 0.5;
-    at::Tensor rnd_s = table(seed + 2 + (c.i("ScaleVariation_Seed") + c.i("scale_random_Seed")) * 7919, n), rnd_l = table(seed + 3, n);
+    at::Tensor rnd_s = table(seed + 2 + (c.i("ScaleVariation_Seed") + c.i("scale_random_Seed")) * 7919, n),
+               rnd_l = table(seed + 3, n);
     at::Tensor rnd_rot = table(seed + 4, n), rnd_mask = table(seed + 5, n), rnd_q = table(seed + 6, n);
     at::Tensor rnd_row = table(seed + 7 + (c.i("Offset_Random_Seed") + c.i("offset_random_seed")) * 7919, ny);
     at::Tensor rnd_gx = table(seed + 8, n), rnd_gy = table(seed + 9, n);
@@ -200,10 +218,11 @@ NodeType make_tile_generator() {
 
     auto [u0, v0] = ops::uv_grid(R, o);
     at::Tensor u = vertical ? v0 : u0, v = vertical ? u0 : v0;
-    at::Tensor gox = comp("Global_Offset", 0), goy = comp("Global_Offset", 1);  // (B, 1)
+    at::Tensor gox = comp("Global_Offset", 0), goy = comp("Global_Offset", 1);                    // (B, 1)
     at::Tensor X = (u.reshape({1, R * R}) - gox) * fnx, Y = (v.reshape({1, R * R}) - goy) * fny;  // (B, RR)
     at::Tensor row0 = at::floor(Y);
-    at::Tensor offset = both("Offset", "position_offset").view({-1, 1}), offr = both("Offset_Random", "position_offset_random").view({-1, 1});
+    at::Tensor offset = both("Offset", "position_offset").view({-1, 1}),
+               offr = both("Offset_Random", "position_offset_random").view({-1, 1});
     at::Tensor pr_x = comp("Position_Random", 0) * 0.1, pr_y = comp("Position_Random", 1) * 0.1;
     at::Tensor scale = (c.f("Scale") * c.f("scale")).view({-1, 1});
     at::Tensor inter = both("Interstice", "interstice");
@@ -212,16 +231,20 @@ NodeType make_tile_generator() {
     at::Tensor gap_y = inter.narrow(1, iy, 1), gap_yr = inter.narrow(1, iy + 1, 1);
     at::Tensor mid_x = comp("Middle_Size", 0), mid_y = comp("Middle_Size", 1);
     at::Tensor srand = both("ScaleVariation", "scale_random").view({-1, 1});
-    at::Tensor lum_amt = c.f("Luminance_Variation-Contrast").narrow(1, 0, 1) + c.f("luminance_random").view({-1, 1}), lum_con = c.f("Luminance_Variation-Contrast").narrow(1, 1, 1);
+    at::Tensor lum_amt = c.f("Luminance_Variation-Contrast").narrow(1, 0, 1) + c.f("luminance_random").view({-1, 1}),
+               lum_con = c.f("Luminance_Variation-Contrast").narrow(1, 1, 1);
     at::Tensor bevel = both("Pattern_Specific", "pattern_specific").narrow(1, 0, 1);
     const double rot_sign = vertical ? -1.0 : 1.0;
-    at::Tensor rot = (c.f("Free_Rotation").view({-1, 1}) + 90.0 * static_cast<double>(c.i("Fixed_Rotation"))) * (rot_sign * M_PI / 180.0);
+    at::Tensor rot = (c.f("Free_Rotation").view({-1, 1}) + 90.0 * static_cast<double>(c.i("Fixed_Rotation"))) *
+                     (rot_sign * M_PI / 180.0);
     at::Tensor rot_r = c.f("Free_Rotation_Random").view({-1, 1}) * (rot_sign * M_PI / 180.0);
-    at::Tensor frr = c.f("Fixed_Rotation_Random").view({-1, 1}), rmask = both("RandomMask", "random_mask").view({-1, 1});
+    at::Tensor frr = c.f("Fixed_Rotation_Random").view({-1, 1}),
+               rmask = both("RandomMask", "random_mask").view({-1, 1});
     at::Tensor opacity = c.f("GlobalOpacity").view({-1, 1});
     const bool flip = c.i("QuincunxFlip") != 0, by_number = c.i("LuminanceByNumber") != 0;
     const bool by_scale = c.i("LuminanceByScaleVariation") != 0, checker = c.i("CheckerMask") != 0;
-    const bool hmask = c.i(vertical ? "VerticalMask" : "HorizontalMask") != 0, vmask = c.i(vertical ? "HorizontalMask" : "VerticalMask") != 0;
+    const bool hmask = c.i(vertical ? "VerticalMask" : "HorizontalMask") != 0,
+               vmask = c.i(vertical ? "HorizontalMask" : "VerticalMask") != 0;
     const std::int64_t mode = c.i("blending_mode") < 4 ? c.i("blending_mode") : c.i("BlendingMode");
     const bool turn_random = at::max(frr).item<double>() > 0.0;
 
@@ -232,8 +255,8 @@ NodeType make_tile_generator() {
                                  (1.0 + maxv(-gap_y) + std::max(maxv(-gap_yr), 0.0)) * (1.0 + maxv(mid_y)));
     const bool rotated = maxv(at::abs(rot)) > 0.0 || maxv(rot_r) > 0.0 || turn_random;
     const double aspect = std::max(fnx / fny, fny / fnx);
-    const double reach = half * (rotated ? std::sqrt(2.0) * aspect : 1.0) + 0.5 * std::max(maxv(pr_x), maxv(pr_y)) +
-                         maxv(offr);
+    const double reach =
+        half * (rotated ? std::sqrt(2.0) * aspect : 1.0) + 0.5 * std::max(maxv(pr_x), maxv(pr_y)) + maxv(offr);
     const int span = std::min(4, static_cast<int>(std::ceil(std::max(reach - 0.5, 0.0) - 1e-9)));
 
     at::Tensor out = at::zeros({B, R * R}, o);
@@ -324,13 +347,15 @@ NodeType make_shape() {
   NodeType t;
   t.name = "shape";
   t.category = "generator";
-  t.doc = "One pattern shape (the tile_generator shapes) centred in each of Tiling x Tiling cells; shapes larger than "
-          "their cell overlap their neighbours by maximum.";
+  t.doc =
+      "One pattern shape (the tile_generator shapes) centred in each of Tiling x Tiling cells; shapes larger than "
+      "their cell overlap their neighbours by maximum.";
   t.outputs = {def::output(OutputKindRule::Gray, "The shape on black.")};
   t.params = {def::choice("Pattern", std::vector<std::string>(kPatterns.begin() + 1, kPatterns.end()), 0, "The shape."),
               def::real("Size", 1.0, 0.0, 4.0, "Size of the shape relative to its cell."),
               def::vec("Size_xy", {1.0, 1.0}, 0.0, 4.0, "Width and height multipliers of the shape."),
-              def::real("Pattern_Specific", 0.1, 0.0, 1.0, "Shape-specific: the bevel width of brick, relative to the shape's half size."),
+              def::real("Pattern_Specific", 0.1, 0.0, 1.0,
+                        "Shape-specific: the bevel width of brick, relative to the shape's half size."),
               def::integer("Tiling", 1, 1, 256, "Shapes across the tile.")};
   t.kernel = [](NodeContext& c) {
     const std::int64_t R = c.res, kind = c.i("Pattern") + 1;
@@ -338,7 +363,8 @@ NodeType make_shape() {
     const double n = static_cast<double>(c.i("Tiling")), px = 1.0 / static_cast<double>(R);
     auto [u, v] = ops::uv_grid(R, o);
     at::Tensor size = c.f4("Size");
-    at::Tensor hxu = at::clamp(0.5 * size * c.f4("Size_xy", 0) / n, 1e-6, 1e9), hyu = at::clamp(0.5 * size * c.f4("Size_xy", 1) / n, 1e-6, 1e9);
+    at::Tensor hxu = at::clamp(0.5 * size * c.f4("Size_xy", 0) / n, 1e-6, 1e9),
+               hyu = at::clamp(0.5 * size * c.f4("Size_xy", 1) / n, 1e-6, 1e9);
     at::Tensor bevel = c.f4("Pattern_Specific");
     const double reach = at::max(size * at::maximum(c.f4("Size_xy", 0), c.f4("Size_xy", 1))).item<double>();
     const int span = reach > 1.0 ? std::min(3, static_cast<int>(std::ceil(0.5 * reach - 0.5))) : 0;
@@ -352,7 +378,8 @@ NodeType make_shape() {
         at::Tensor rmin = at::minimum(hxu, hyu);
         at::Tensor r_edge = (1.0 - at::sqrt(qx * qx + qy * qy + 1e-12)) * rmin;
         // The shape node keeps hard-edged squares (its Pattern_Specific bevels brick only).
-        at::Tensor s = pattern_shape(kind, qx, qy, d_edge, r_edge, kind == 1 ? at::zeros_like(bevel) : bevel * rmin, px);
+        at::Tensor s =
+            pattern_shape(kind, qx, qy, d_edge, r_edge, kind == 1 ? at::zeros_like(bevel) : bevel * rmin, px);
         out = out.defined() ? at::maximum(out, s) : s;
       }
     c.outputs = {at::clamp(out, 0.0, 1.0).expand({c.batch, 1, R, R}).contiguous()};
@@ -366,9 +393,10 @@ NodeType make_tile_generator_color() {
   NodeType gray = make_tile_generator();
   NodeType t = gray;
   t.name = "tile_generator_color";
-  t.doc = "The colour version of tile_generator: the same layout, each tile in `Color` darkened by its luminance and by a "
-          "random per-tile amount up to `Color_Variation`, on `BackgroundColor`. Approximation: Substance's colour "
-          "variation (hue and value) is reduced to a random value variation.";
+  t.doc =
+      "The colour version of tile_generator: the same layout, each tile in `Color` darkened by its luminance and by a "
+      "random per-tile amount up to `Color_Variation`, on `BackgroundColor`. Approximation: Substance's colour "
+      "variation (hue and value) is reduced to a random value variation.";
   t.outputs = {def::output(OutputKindRule::Color, "The tiled patterns in colour (RGBA).")};
   t.params.insert(t.params.end() - 1,
                   {def::vec("Color", {1.0, 1.0, 1.0, 1.0}, 0.0, 1.0, "Colour of the tiles (RGBA)."),

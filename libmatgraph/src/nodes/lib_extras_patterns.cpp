@@ -20,8 +20,9 @@ NodeType make_mesh_1() {
   NodeType t;
   t.name = "mesh_1";
   t.category = "generator";
-  t.doc = "Wire mesh: two crossing sets of round wires passing over and under each other. "
-          "Approximation: Substance's wire profile is matched by eye.";
+  t.doc =
+      "Wire mesh: two crossing sets of round wires passing over and under each other. "
+      "Approximation: Substance's wire profile is matched by eye.";
   t.outputs = {def::output(OutputKindRule::Gray, "Mesh height in [0,1], black holes.")};
   t.params = {def::integer("Tiling", 4, 1, 64, "Mesh cells across the tile."),
               def::boolean("Rotate_45_Degrees", false, "Turns the mesh by 45 degrees (diagonal wires).")};
@@ -52,7 +53,9 @@ NodeType make_polygon_1() {
   NodeType t;
   t.name = "polygon_1";
   t.category = "generator";
-  t.doc = "A regular polygon centred in the tile (circumradius 0.45), white on black, or a gradient from its centre to its edges.";
+  t.doc =
+      "A regular polygon centred in the tile (circumradius 0.45), white on black, or a gradient from its centre to its "
+      "edges.";
   t.outputs = {def::output(OutputKindRule::Gray, "Polygon in [0,1].")};
   t.params = {def::integer("Sides", 6, 3, 64, "Number of sides."),
               def::boolean("Gradient", false, "Fill with a gradient: white at the centre, black at the edges."),
@@ -86,8 +89,8 @@ NodeType make_polygon_1() {
 struct Weave {
   at::Tensor height, opacity, mask_h, mask_v;
 };
-Weave weave(const at::Tensor& u, const at::Tensor& v, double tx, double ty, const at::Tensor& gap_x, const at::Tensor& gap_y,
-            const at::Tensor& shape, int period) {
+Weave weave(const at::Tensor& u, const at::Tensor& v, double tx, double ty, const at::Tensor& gap_x,
+            const at::Tensor& gap_y, const at::Tensor& shape, int period) {
   at::Tensor a = u * tx, b = v * ty;
   at::Tensor i = at::floor(a), j = at::floor(b);
   at::Tensor fa = a - i, fb = b - j;
@@ -129,20 +132,25 @@ NodeType make_weave(const char* name, const char* doc, int period) {
 }
 
 NodeType make_weave_1() {
-  return make_weave("weave_1", "Plain weave: horizontal and vertical threads alternately over and under. "
-                    "Approximation: Substance's thread profile is matched by eye.", 2);
+  return make_weave("weave_1",
+                    "Plain weave: horizontal and vertical threads alternately over and under. "
+                    "Approximation: Substance's thread profile is matched by eye.",
+                    2);
 }
 NodeType make_weave_3() {
-  return make_weave("weave_3", "Twill weave: threads pass over two and under two, shifted each row (diagonal ribs). "
-                    "Approximation: Substance's thread profile is matched by eye.", 4);
+  return make_weave("weave_3",
+                    "Twill weave: threads pass over two and under two, shifted each row (diagonal ribs). "
+                    "Approximation: Substance's thread profile is matched by eye.",
+                    4);
 }
 
 NodeType make_weave_generator() {
   NodeType t;
   t.name = "weave_generator";
   t.category = "generator";
-  t.doc = "Plain weave with adjustable thread counts, gaps and profile, with its opacity and the masks of each thread set. "
-          "Approximation: Substance's thread profile is matched by eye.";
+  t.doc =
+      "Plain weave with adjustable thread counts, gaps and profile, with its opacity and the masks of each thread set. "
+      "Approximation: Substance's thread profile is matched by eye.";
   t.outputs = {def::output(OutputKindRule::Gray, "Weave height in [0,1].", "Height"),
                def::output(OutputKindRule::Gray, "1 on threads, 0 in the gaps.", "Opacity"),
                def::output(OutputKindRule::Gray, "Where the horizontal threads are visible.", "Mask_1"),
@@ -153,8 +161,8 @@ NodeType make_weave_generator() {
               def::real("shape", 1.0, 0.0, 1.0, "Thread profile: 0 flat, 1 round.")};
   t.kernel = [](NodeContext& c) {
     auto [u, v] = ops::uv_grid(c.res, c.options());
-    Weave w = weave(u, v, static_cast<double>(c.i("tile_x")), static_cast<double>(c.i("tile_y")), c.f4("gap", 0), c.f4("gap", 1),
-                    c.f4("shape"), 2);
+    Weave w = weave(u, v, static_cast<double>(c.i("tile_x")), static_cast<double>(c.i("tile_y")), c.f4("gap", 0),
+                    c.f4("gap", 1), c.f4("shape"), 2);
     c.outputs = {full_res(c, w.height), full_res(c, w.opacity), full_res(c, w.mask_h), full_res(c, w.mask_v)};
   };
   return t;
@@ -163,7 +171,8 @@ NodeType make_weave_generator() {
 // --- alveolus, parquet_1 ------------------------------------------------------------------------------
 
 // Worley f1, f2 (cell units) of one jittered point per cell of an S x S grid, for one batch item.
-std::pair<at::Tensor, at::Tensor> worley(std::int64_t S, std::int64_t R, std::int64_t seed, double jitter, const at::TensorOptions& o) {
+std::pair<at::Tensor, at::Tensor> worley(std::int64_t S, std::int64_t R, std::int64_t seed, double jitter,
+                                         const at::TensorOptions& o) {
   ops::Worley w = ops::worley(R, S, seed, at::full({1, 1}, jitter, o), o);
   return {w.f1, w.f2};
 }
@@ -172,8 +181,9 @@ NodeType make_alveolus() {
   NodeType t;
   t.name = "alveolus";
   t.category = "generator";
-  t.doc = "Alveolus: packed round cavities separated by thin walls (bright walls, dark rounded hollows). "
-          "Approximation: Worley cells of a jittered grid, matched by eye.";
+  t.doc =
+      "Alveolus: packed round cavities separated by thin walls (bright walls, dark rounded hollows). "
+      "Approximation: Worley cells of a jittered grid, matched by eye.";
   t.outputs = {def::output(OutputKindRule::Gray, "Height in [0,1].")};
   t.params = {def::integer("Tiling", 4, 1, 64, "Cells across the tile."), def::randomseed()};
   t.uses_seed = true;
@@ -189,10 +199,13 @@ NodeType make_parquet_1() {
   NodeType t;
   t.name = "parquet_1";
   t.category = "generator";
-  t.doc = "Basket-weave parquet: square cells of three parallel planks, alternating horizontal and vertical, each plank its own "
-          "brightness, with dark joints. Approximation: Substance's layout is matched by eye.";
+  t.doc =
+      "Basket-weave parquet: square cells of three parallel planks, alternating horizontal and vertical, each plank "
+      "its own "
+      "brightness, with dark joints. Approximation: Substance's layout is matched by eye.";
   t.outputs = {def::output(OutputKindRule::Gray, "Parquet in [0,1].")};
-  t.params = {def::real("Luminance_Variation", 0.5, 0.0, 1.0, "Random brightness variation between planks."), def::randomseed()};
+  t.params = {def::real("Luminance_Variation", 0.5, 0.0, 1.0, "Random brightness variation between planks."),
+              def::randomseed()};
   t.uses_seed = true;
   t.kernel = [](NodeContext& c) {
     const auto o = c.options();
@@ -208,7 +221,8 @@ NodeType make_parquet_1() {
     at::Tensor along = at::where(horiz, fa, fb);
     at::Tensor k = at::floor(across);
     at::Tensor id = ((j * T + i) * P + k).to(at::kLong).reshape({-1});
-    at::Tensor lum = ops::uniform_tensor(c.seed(), {static_cast<std::int64_t>(T * T * P)}, o).index_select(0, id).view({1, 1, R, R});
+    at::Tensor lum =
+        ops::uniform_tensor(c.seed(), {static_cast<std::int64_t>(T * T * P)}, o).index_select(0, id).view({1, 1, R, R});
     at::Tensor fk = across - k;
     auto joint = [](const at::Tensor& f, double w) { return at::clamp(at::minimum(f, 1.0 - f) / w, 0.0, 1.0); };
     at::Tensor j1 = joint(fk, 0.06) * at::minimum(joint(along, 0.02), joint(at::where(horiz, fb, fa), 0.02));
@@ -233,14 +247,16 @@ NodeType make_creased() {
   NodeType t;
   t.name = "creased";
   t.category = "generator";
-  t.doc = "Creased: a crumpled surface of sharp folds (ridged gradient noise), optionally warped by a second noise. "
-          "Approximation: Substance's octaves and warp are matched by eye.";
+  t.doc =
+      "Creased: a crumpled surface of sharp folds (ridged gradient noise), optionally warped by a second noise. "
+      "Approximation: Substance's octaves and warp are matched by eye.";
   t.outputs = {def::output(OutputKindRule::Gray, "Creases in [0,1].")};
-  t.params = {def::integer("scale", 2, 1, 64, "Size of the folds: more, smaller folds."),
-              def::real("disorder", 0.0, 0.0, 1.0, "Moves the pattern continuously."),
-              def::real("warp_intensity", 0.0, 0.0, 1.0, "Warps the folds by a second noise."),
-              def::real("Warp_Intensity", 0.0, 0.0, 1.0, "The same as warp_intensity (older identifier; the two add up)."),
-              def::randomseed()};
+  t.params = {
+      def::integer("scale", 2, 1, 64, "Size of the folds: more, smaller folds."),
+      def::real("disorder", 0.0, 0.0, 1.0, "Moves the pattern continuously."),
+      def::real("warp_intensity", 0.0, 0.0, 1.0, "Warps the folds by a second noise."),
+      def::real("Warp_Intensity", 0.0, 0.0, 1.0, "The same as warp_intensity (older identifier; the two add up)."),
+      def::randomseed()};
   t.uses_seed = true;
   t.kernel = [](NodeContext& c) {
     const auto o = c.options();
@@ -263,8 +279,9 @@ NodeType make_dirt_gradient() {
   NodeType t;
   t.name = "dirt_gradient";
   t.category = "generator";
-  t.doc = "Dirt gradient: a vertical gradient broken up by noise. Approximation: the gradient is periodic "
-          "(black at the top and bottom, white in the middle) so that the map tiles.";
+  t.doc =
+      "Dirt gradient: a vertical gradient broken up by noise. Approximation: the gradient is periodic "
+      "(black at the top and bottom, white in the middle) so that the map tiles.";
   t.outputs = {def::output(OutputKindRule::Gray, "Gradient in [0,1].")};
   t.params = {def::real("disorder", 0.0, 0.0, 1.0, "Moves the noise continuously."), def::randomseed()};
   t.uses_seed = true;
@@ -287,14 +304,16 @@ NodeType make_splatter_circular() {
   NodeType t;
   t.name = "splatter_circular";
   t.category = "generator";
-  t.doc = "Shapes placed evenly on a circle around the centre, optionally facing the centre. "
-          "Approximation: every Pattern is drawn as a soft ellipse.";
+  t.doc =
+      "Shapes placed evenly on a circle around the centre, optionally facing the centre. "
+      "Approximation: every Pattern is drawn as a soft ellipse.";
   t.outputs = {def::output(OutputKindRule::Gray, "Shapes in [0,1].")};
   t.params = {def::integer("Number", 8, 1, 256, "Number of shapes on the circle."),
               def::real("Radius", 0.3, 0.0, 1.0, "Radius of the circle (UV)."),
               def::real("Rotation", 0.0, -4.0, 4.0, "Turns the arrangement, in turns."),
               def::integer("Pattern", 0, 0, 64, "Shape of the pattern (drawn as a soft ellipse whatever its value)."),
-              def::vec("PatternSize", {0.1, 0.1}, 0.0, 4.0, "Size of each shape (width along the circle, height across), in UV."),
+              def::vec("PatternSize", {0.1, 0.1}, 0.0, 4.0,
+                       "Size of each shape (width along the circle, height across), in UV."),
               def::real("pattern_scale", 1.0, 0.0, 10.0, "Multiplies the size of the shapes."),
               def::real("PatternSize_Random", 0.0, 0.0, 1.0, "Random shrinking of each shape."),
               def::real("Position_Random", 0.0, 0.0, 1.0, "Random displacement of each shape (in tenths of the tile)."),
@@ -332,7 +351,6 @@ NodeType make_splatter_circular() {
   return t;
 }
 
-
 // --- tile_sampler ---------------------------------------------------------------------------------------
 
 // Profile of the tile_sampler patterns at shape coordinates (x, y), 1 at the shape's edge.
@@ -341,15 +359,18 @@ at::Tensor pattern_profile(std::int64_t pattern, const at::Tensor& x, const at::
   at::Tensor r = at::sqrt(r2 + 1e-12);
   at::Tensor m = at::maximum(at::abs(x), at::abs(y));
   switch (pattern) {
-    case 1: return at::clamp((1.0 - m) / aa + 0.5, 0.0, 1.0);                           // square
-    case 2: return at::clamp((1.0 - r) / aa + 0.5, 0.0, 1.0);                           // disc
+    case 1: return at::clamp((1.0 - m) / aa + 0.5, 0.0, 1.0);                                                  // square
+    case 2: return at::clamp((1.0 - r) / aa + 0.5, 0.0, 1.0);                                                  // disc
     case 4: return at::where(r < 1.0, 0.5 + 0.5 * at::cos(M_PI * at::clamp(r, 0.0, 1.0)), at::zeros_like(r));  // bell
     case 5: return at::clamp(at::exp(-4.0 * r2) - std::exp(-4.0), 0.0, 1.0) / (1.0 - std::exp(-4.0));  // gaussian
-    case 6: { at::Tensor q = at::clamp(1.0 - r, 0.0, 1.0); return q * q * q; }          // thorn
-    case 7: return at::clamp(1.0 - m, 0.0, 1.0);                                          // pyramid
-    case 15: return at::clamp(1.0 - r, 0.0, 1.0);                                         // cone
-    case 16: return at::sqrt(at::clamp(1.0 - r2, 0.0, 1.0) + 1e-6) - 1e-3;                 // hemisphere
-    default: return at::clamp(1.0 - r2, 0.0, 1.0);                                        // paraboloid
+    case 6: {
+      at::Tensor q = at::clamp(1.0 - r, 0.0, 1.0);
+      return q * q * q;
+    }                                                                       // thorn
+    case 7: return at::clamp(1.0 - m, 0.0, 1.0);                            // pyramid
+    case 15: return at::clamp(1.0 - r, 0.0, 1.0);                           // cone
+    case 16: return at::sqrt(at::clamp(1.0 - r2, 0.0, 1.0) + 1e-6) - 1e-3;  // hemisphere
+    default: return at::clamp(1.0 - r2, 0.0, 1.0);                          // paraboloid
   }
 }
 
@@ -357,12 +378,16 @@ NodeType make_tile_sampler() {
   NodeType t;
   t.name = "tile_sampler";
   t.category = "generator";
-  t.doc = "Tile sampler: a grid of shapes with random scale, position and brightness per tile (maximum where they overlap). "
-          "Approximation: only the built-in shapes, no map inputs; unlisted patterns are drawn as paraboloids.";
+  t.doc =
+      "Tile sampler: a grid of shapes with random scale, position and brightness per tile (maximum where they "
+      "overlap). "
+      "Approximation: only the built-in shapes, no map inputs; unlisted patterns are drawn as paraboloids.";
   t.outputs = {def::output(OutputKindRule::Gray, "Tiles in [0,1].")};
   t.params = {def::integer("x_amount", 4, 1, 64, "Tiles across."),
               def::integer("y_amount", 4, 1, 64, "Tiles down."),
-              def::integer("pattern", 3, 0, 32, "Shape: 1 square, 2 disc, 3 paraboloid, 4 bell, 5 gaussian, 6 thorn, 7 pyramid, 15 cone, 16 hemisphere; others paraboloid."),
+              def::integer("pattern", 3, 0, 32,
+                           "Shape: 1 square, 2 disc, 3 paraboloid, 4 bell, 5 gaussian, 6 thorn, 7 pyramid, 15 cone, 16 "
+                           "hemisphere; others paraboloid."),
               def::real("scale", 1.0, 0.0, 10.0, "Size of the shapes (1: a shape fills its tile)."),
               def::real("scale_random", 0.0, 0.0, 1.0, "Random shrinking of each shape."),
               def::real("position_random", 0.0, 0.0, 10.0, "Random displacement of each shape, in tiles."),

@@ -31,14 +31,14 @@ at::Tensor splat(const at::Tensor& x, const at::Tensor& y, const at::Tensor& w, 
 
 // A set of N strokes; every tensor is B x N (or broadcastable), lengths and positions in UV.
 struct Strokes {
-  at::Tensor cx, cy;     // centres
-  at::Tensor angle;      // direction (radians)
-  at::Tensor length;     // length
-  at::Tensor amp;        // peak intensity
-  at::Tensor wiggle;     // lateral displacement amplitude (UV)
-  at::Tensor cycles;     // wiggle periods along the stroke
-  at::Tensor phase;      // wiggle phase (radians)
-  int fade = 0;          // 0 none, 1 fading in along the stroke, 2 fading out, 3 both ends
+  at::Tensor cx, cy;        // centres
+  at::Tensor angle;         // direction (radians)
+  at::Tensor length;        // length
+  at::Tensor amp;           // peak intensity
+  at::Tensor wiggle;        // lateral displacement amplitude (UV)
+  at::Tensor cycles;        // wiggle periods along the stroke
+  at::Tensor phase;         // wiggle phase (radians)
+  int fade = 0;             // 0 none, 1 fading in along the stroke, 2 fading out, 3 both ends
   double max_length = 1.0;  // an upper bound of `length` (sets the sampling density)
 };
 
@@ -46,7 +46,8 @@ struct Strokes {
 // pixels resolve the width; below that the line is widened and dimmed so its mean stays put.
 at::Tensor draw(const Strokes& s, const at::Tensor& sigma, std::int64_t B, std::int64_t R) {
   const auto o = s.cx.options();
-  const std::int64_t K = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::ceil(s.max_length * R * 2.0)) + 2, 4, 1024);
+  const std::int64_t K =
+      std::clamp<std::int64_t>(static_cast<std::int64_t>(std::ceil(s.max_length * R * 2.0)) + 2, 4, 1024);
   at::Tensor t = (at::arange(K, o) + 0.5) / static_cast<double>(K) - 0.5;  // K samples in [-0.5, 0.5]
   t = t.view({1, 1, K});
   auto e = [B](const at::Tensor& a) { return a.unsqueeze(-1).expand({B, a.size(1), 1}); };
@@ -78,7 +79,9 @@ at::Tensor to_res(const at::Tensor& img, std::int64_t R) {
   return img.size(3) == R ? img : at::adaptive_avg_pool2d(img, {R, R});
 }
 
-at::Tensor rnd(std::int64_t seed, std::int64_t n, const at::TensorOptions& o) { return ops::uniform_tensor(seed, {1, n}, o); }
+at::Tensor rnd(std::int64_t seed, std::int64_t n, const at::TensorOptions& o) {
+  return ops::uniform_tensor(seed, {1, n}, o);
+}
 
 // Height to a normal map like the `normal` node (DirectX unless opengl).
 at::Tensor to_normal(const at::Tensor& h, const at::Tensor& intensity, bool opengl) {
@@ -94,22 +97,27 @@ at::Tensor to_normal(const at::Tensor& h, const at::Tensor& intensity, bool open
 // --- scratches_generator(_normal) ----------------------------------------------------------------
 
 std::vector<ParamDef> scratch_params() {
-  return {def::integer("spline_number", 64, 0, 4096, "Number of long scratches (splines)."),
-          def::integer("max_segments_per_spline", 16, 1, 1024, "Accepted for compatibility; strokes are always drawn as smooth curves (no effect)."),
-          def::real("spline_rotation", 0.0, -4.0, 4.0, "Direction of the scratches, in turns."),
-          def::real("spline_rotation_random", 0.0, 0.0, 1.0, "Random spread of the direction (1: any direction)."),
-          def::real("spline_scale", 1.0, 0.0, 4.0, "Length of the scratches (1: a quarter of the tile)."),
-          def::real("spline_scale_random", 0.0, 0.0, 1.0, "Random shortening of each scratch (fraction of its length)."),
-          def::real("spline_width", 1.0, 0.0, 32.0, "Width of the scratches, in pixels at 256 px."),
-          def::real("spline_width_random", 0.0, 0.0, 1.0, "Random variation of each scratch (applied to its intensity)."),
-          def::real("spline_distortion", 0.0, 0.0, 1.0, "Lateral waviness of the scratches, in fifths of their length."),
-          def::real("spline_distortion_frequency", 0.5, 0.0, 1.0, "Number of waves along a scratch (0: half a wave, 1: 4.5 waves)."),
-          def::real("spline_distortion_random", 0.0, 0.0, 1.0, "Random reduction of each scratch's waviness."),
-          def::integer("fade_mode", 0, 0, 3, "Intensity along a scratch: 0 constant, 1 fading in, 2 fading out, 3 fading at both ends."),
-          def::integer("scratches_amount", 0, 0, 8192, "Number of additional short scratches."),
-          def::real("scratches_scale", 0.05, 0.0, 1.0, "Length of the additional short scratches (UV)."),
-          def::real("mask_threshold", 0.0, 0.0, 1.0, "Hides a random fraction of the scratches (each fades out when its random value falls below)."),
-          def::randomseed()};
+  return {
+      def::integer("spline_number", 64, 0, 4096, "Number of long scratches (splines)."),
+      def::integer("max_segments_per_spline", 16, 1, 1024,
+                   "Accepted for compatibility; strokes are always drawn as smooth curves (no effect)."),
+      def::real("spline_rotation", 0.0, -4.0, 4.0, "Direction of the scratches, in turns."),
+      def::real("spline_rotation_random", 0.0, 0.0, 1.0, "Random spread of the direction (1: any direction)."),
+      def::real("spline_scale", 1.0, 0.0, 4.0, "Length of the scratches (1: a quarter of the tile)."),
+      def::real("spline_scale_random", 0.0, 0.0, 1.0, "Random shortening of each scratch (fraction of its length)."),
+      def::real("spline_width", 1.0, 0.0, 32.0, "Width of the scratches, in pixels at 256 px."),
+      def::real("spline_width_random", 0.0, 0.0, 1.0, "Random variation of each scratch (applied to its intensity)."),
+      def::real("spline_distortion", 0.0, 0.0, 1.0, "Lateral waviness of the scratches, in fifths of their length."),
+      def::real("spline_distortion_frequency", 0.5, 0.0, 1.0,
+                "Number of waves along a scratch (0: half a wave, 1: 4.5 waves)."),
+      def::real("spline_distortion_random", 0.0, 0.0, 1.0, "Random reduction of each scratch's waviness."),
+      def::integer("fade_mode", 0, 0, 3,
+                   "Intensity along a scratch: 0 constant, 1 fading in, 2 fading out, 3 fading at both ends."),
+      def::integer("scratches_amount", 0, 0, 8192, "Number of additional short scratches."),
+      def::real("scratches_scale", 0.05, 0.0, 1.0, "Length of the additional short scratches (UV)."),
+      def::real("mask_threshold", 0.0, 0.0, 1.0,
+                "Hides a random fraction of the scratches (each fades out when its random value falls below)."),
+      def::randomseed()};
 }
 
 // Height of all scratches, B x 1 x R x R, in [0, 1].
@@ -144,8 +152,10 @@ NodeType make_scratches_generator() {
   NodeType t;
   t.name = "scratches_generator";
   t.category = "generator";
-  t.doc = "Scratches: random thin, optionally wavy strokes of adjustable direction, length and width, plus short extra scratches. "
-          "Approximation: strokes are Gaussian-profile lines along sine-distorted segments, not Substance's splines.";
+  t.doc =
+      "Scratches: random thin, optionally wavy strokes of adjustable direction, length and width, plus short extra "
+      "scratches. "
+      "Approximation: strokes are Gaussian-profile lines along sine-distorted segments, not Substance's splines.";
   t.outputs = {def::output(OutputKindRule::Gray, "Scratches height in [0,1], black background.")};
   t.params = scratch_params();
   t.uses_seed = true;
@@ -157,12 +167,15 @@ NodeType make_scratches_generator_normal() {
   NodeType t;
   t.name = "scratches_generator_normal";
   t.category = "generator";
-  t.doc = "Scratches as a normal map and a mask (see scratches_generator). "
-          "Approximation: strokes are Gaussian-profile lines along sine-distorted segments; the normal is the mask's slope.";
+  t.doc =
+      "Scratches as a normal map and a mask (see scratches_generator). "
+      "Approximation: strokes are Gaussian-profile lines along sine-distorted segments; the normal is the mask's "
+      "slope.";
   t.outputs = {def::output(OutputKindRule::Color, "Normal map of the scratches.", "normal"),
                def::output(OutputKindRule::Gray, "Scratches mask in [0,1].", "mask")};
   t.params = scratch_params();
-  t.params.insert(t.params.end() - 1, def::real("normal_intensity", 1.0, 0.0, 64.0, "Slope scale of the normal map (as the normal node's intensity)."));
+  t.params.insert(t.params.end() - 1, def::real("normal_intensity", 1.0, 0.0, 64.0,
+                                                "Slope scale of the normal map (as the normal node's intensity)."));
   t.params.insert(t.params.end() - 1, def::choice("normal_format", {"directx", "opengl"}, 0, "Normal map convention."));
   t.uses_seed = true;
   t.kernel = [](NodeContext& c) {
@@ -176,16 +189,16 @@ NodeType make_scratches_generator_normal() {
 
 // A preset stroke field: N strokes (per tiling^2) on a jittered grid.
 struct StrokePreset {
-  std::int64_t count;    // strokes per tile (times tiling^2)
-  double length;         // UV (divided by tiling)
-  double len_random;     // fraction
-  double angle;          // turns
-  double angle_random;   // turns of spread
-  double width_px;       // sigma in pixels at 256 (divided by tiling)
-  double wiggle;         // fraction of the length
+  std::int64_t count;   // strokes per tile (times tiling^2)
+  double length;        // UV (divided by tiling)
+  double len_random;    // fraction
+  double angle;         // turns
+  double angle_random;  // turns of spread
+  double width_px;      // sigma in pixels at 256 (divided by tiling)
+  double wiggle;        // fraction of the length
   double cycles;
   int fade;
-  double gain;           // intensity
+  double gain;  // intensity
 };
 
 at::Tensor preset_strokes(NodeContext& c, const StrokePreset& p, std::int64_t tiling, const at::Tensor& angle_add,
@@ -193,7 +206,8 @@ at::Tensor preset_strokes(NodeContext& c, const StrokePreset& p, std::int64_t ti
                           const at::Tensor& width_scale) {
   const auto o = c.options();
   const std::int64_t B = c.batch, R = render_res(c.res);
-  const std::int64_t side = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::llround(std::sqrt(static_cast<double>(p.count)))) * tiling);
+  const std::int64_t side = std::max<std::int64_t>(
+      1, static_cast<std::int64_t>(std::llround(std::sqrt(static_cast<double>(p.count)))) * tiling);
   const std::int64_t N = side * side;
   const std::int64_t sd = c.seed();
   at::Tensor idx = at::arange(N, o);
@@ -202,7 +216,8 @@ at::Tensor preset_strokes(NodeContext& c, const StrokePreset& p, std::int64_t ti
   Strokes s;
   s.cx = (gx.view({1, N}) + jitter * (rnd(sd + 1, N, o) - 0.5) / static_cast<double>(side)).expand({B, N});
   s.cy = (gy.view({1, N}) + jitter * (rnd(sd + 2, N, o) - 0.5) / static_cast<double>(side)).expand({B, N});
-  s.angle = (2.0 * M_PI * (p.angle + p.angle_random * spread_scale * (rnd(sd + 3, N, o) - 0.5)) + angle_add).expand({B, N});
+  s.angle =
+      (2.0 * M_PI * (p.angle + p.angle_random * spread_scale * (rnd(sd + 3, N, o) - 0.5)) + angle_add).expand({B, N});
   const double tl = static_cast<double>(tiling);
   s.length = (len_scale * (p.length / tl) * (1.0 - p.len_random * rnd(sd + 4, N, o))).expand({B, N});
   s.amp = (p.gain * (0.6 + 0.4 * rnd(sd + 5, N, o))).expand({B, N});
@@ -222,15 +237,17 @@ NodeType make_scratches_1() {
   NodeType t;
   t.name = "scratches_1";
   t.category = "generator";
-  t.doc = "Scattered straight scratches on a jittered grid with adjustable length, width and direction. "
-          "Approximation: Gaussian-profile line strokes; Substance's pattern and units are matched by eye.";
+  t.doc =
+      "Scattered straight scratches on a jittered grid with adjustable length, width and direction. "
+      "Approximation: Gaussian-profile line strokes; Substance's pattern and units are matched by eye.";
   t.outputs = {def::output(OutputKindRule::Gray, "Scratches in [0,1].")};
-  t.params = {def::real("Pattern_size_width", 100.0, 0.0, 1000.0, "Width of the scratches (100: about 1.5 pixels at 256 px)."),
-              def::real("Pattern_size_height", 300.0, 0.0, 1000.0, "Length of the scratches (1000: half the tile)."),
-              def::real("Rotation", 0.0, -720.0, 720.0, "Direction of the scratches in degrees."),
-              def::real("Rotation_Var", 45.0, 0.0, 360.0, "Random spread of the direction in degrees."),
-              def::real("Disorder", 50.0, 0.0, 100.0, "Random displacement of the scratches from a regular grid, in percent."),
-              def::randomseed()};
+  t.params = {
+      def::real("Pattern_size_width", 100.0, 0.0, 1000.0, "Width of the scratches (100: about 1.5 pixels at 256 px)."),
+      def::real("Pattern_size_height", 300.0, 0.0, 1000.0, "Length of the scratches (1000: half the tile)."),
+      def::real("Rotation", 0.0, -720.0, 720.0, "Direction of the scratches in degrees."),
+      def::real("Rotation_Var", 45.0, 0.0, 360.0, "Random spread of the direction in degrees."),
+      def::real("Disorder", 50.0, 0.0, 100.0, "Random displacement of the scratches from a regular grid, in percent."),
+      def::randomseed()};
   t.uses_seed = true;
   t.kernel = [](NodeContext& c) {
     static const StrokePreset p{64, 0.5, 0.4, 0.25, 1.0 / 360.0, 1.5, 0.0, 1.0, 3, 1.0};
@@ -249,8 +266,11 @@ NodeType make_plain_strokes(const char* name, const char* doc, StrokePreset p, b
   t.category = "generator";
   t.doc = doc;
   t.outputs = {def::output(OutputKindRule::Gray, "Strokes in [0,1], black background.")};
-  if (disorder_param) t.params.push_back(def::real("Disorder", 0.0, 0.0, 100.0, "Random displacement and turn of the strokes (percent)."));
-  if (tiling_param) t.params.push_back(def::integer("Tiling", 1, 1, 64, "Repeats the pattern across the tile (finer strokes)."));
+  if (disorder_param)
+    t.params.push_back(
+        def::real("Disorder", 0.0, 0.0, 100.0, "Random displacement and turn of the strokes (percent)."));
+  if (tiling_param)
+    t.params.push_back(def::integer("Tiling", 1, 1, 64, "Repeats the pattern across the tile (finer strokes)."));
   t.params.push_back(def::randomseed());
   t.uses_seed = true;
   t.kernel = [p, disorder_param, tiling_param](NodeContext& c) {
@@ -262,25 +282,30 @@ NodeType make_plain_strokes(const char* name, const char* doc, StrokePreset p, b
 }
 
 NodeType make_scratches_2() {
-  return make_plain_strokes("scratches_2", "Thorns: short, sharp scratches in random directions, fading at both ends. "
+  return make_plain_strokes("scratches_2",
+                            "Thorns: short, sharp scratches in random directions, fading at both ends. "
                             "Approximation: Gaussian-profile line strokes matched by eye.",
                             {196, 0.12, 0.5, 0.0, 1.0, 0.8, 0.05, 1.0, 3, 1.0}, false, false);
 }
 NodeType make_fur(const char* name, StrokePreset p, bool disorder) {
-  return make_plain_strokes(name, "Fur: dense short strands of nearly one direction, bright at the tips. "
-                            "Approximation: many Gaussian-profile line strokes, not Substance's pattern.", p, disorder, false);
+  return make_plain_strokes(name,
+                            "Fur: dense short strands of nearly one direction, bright at the tips. "
+                            "Approximation: many Gaussian-profile line strokes, not Substance's pattern.",
+                            p, disorder, false);
 }
 NodeType make_fur_1() { return make_fur("fur_1", {900, 0.08, 0.4, 0.25, 0.08, 0.7, 0.05, 1.0, 1, 0.8}, true); }
 NodeType make_fur_2() { return make_fur("fur_2", {1600, 0.05, 0.5, 0.25, 0.15, 0.6, 0.1, 1.0, 1, 0.8}, false); }
 NodeType make_fur_3() { return make_fur("fur_3", {900, 0.08, 0.4, 0.25, 0.3, 0.7, 0.3, 1.5, 1, 0.8}, false); }
 NodeType make_fur_4() { return make_fur("fur_4", {1024, 0.06, 0.5, 0.0, 1.0, 0.7, 0.1, 1.0, 1, 0.8}, false); }
 NodeType make_fibers_1() {
-  return make_plain_strokes("fibers_1", "Rope fibres: long, slightly wavy diagonal strands. "
+  return make_plain_strokes("fibers_1",
+                            "Rope fibres: long, slightly wavy diagonal strands. "
                             "Approximation: Gaussian-profile line strokes matched by eye.",
                             {400, 0.35, 0.3, 0.125, 0.03, 1.2, 0.05, 2.0, 3, 0.7}, false, false);
 }
 NodeType make_fibers_2() {
-  return make_plain_strokes("fibers_2", "Fibres: long, thin, nearly parallel strands. "
+  return make_plain_strokes("fibers_2",
+                            "Fibres: long, thin, nearly parallel strands. "
                             "Approximation: Gaussian-profile line strokes matched by eye.",
                             {256, 0.5, 0.3, 0.0, 0.02, 1.0, 0.03, 1.5, 3, 0.7}, false, true);
 }
@@ -291,15 +316,18 @@ NodeType make_bevel() {
   NodeType t;
   t.name = "bevel";
   t.category = "filter";
-  t.doc = "Bevels the shapes of a mask (input above 0.5): a height ramp of width |distance| from the shape edge, "
-          "inwards for positive and outwards for negative distances, then smoothed; plus its normal map. "
-          "Approximation: Substance's corner profile and smoothing are matched by eye.";
+  t.doc =
+      "Bevels the shapes of a mask (input above 0.5): a height ramp of width |distance| from the shape edge, "
+      "inwards for positive and outwards for negative distances, then smoothed; plus its normal map. "
+      "Approximation: Substance's corner profile and smoothing are matched by eye.";
   t.inputs = {def::input("input", SlotAccept::Gray, "Shapes (mask thresholded at 0.5).")};
   t.outputs = {def::output(OutputKindRule::Color, "Normal map of the height.", "normal"),
                def::output(OutputKindRule::Gray, "Bevelled height in [0,1].", "height")};
-  t.params = {def::real("distance", 0.02, -1.0, 1.0, "Bevel width in UV: positive inside the shapes, negative outside."),
-              def::real("smoothing", 0.0, 0.0, 1.0, "Blur of the bevelled height (sigma, in tenths of the bevel width plus a hundredth of the tile)."),
-              def::real("normal_intensity", 1.0, 0.0, 64.0, "Slope scale of the normal map (as the normal node's intensity).")};
+  t.params = {
+      def::real("distance", 0.02, -1.0, 1.0, "Bevel width in UV: positive inside the shapes, negative outside."),
+      def::real("smoothing", 0.0, 0.0, 1.0,
+                "Blur of the bevelled height (sigma, in tenths of the bevel width plus a hundredth of the tile)."),
+      def::real("normal_intensity", 1.0, 0.0, 64.0, "Slope scale of the normal map (as the normal node's intensity).")};
   t.kernel = [](NodeContext& c) {
     at::Tensor in = c.in(0);
     at::Tensor mask = in > 0.5;

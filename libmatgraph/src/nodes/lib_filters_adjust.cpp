@@ -10,7 +10,8 @@ namespace {
 
 // Divides by a span whose magnitude is kept above 1e-4 (its sign is kept).
 at::Tensor safe_span(const at::Tensor& span) {
-  return at::where(at::abs(span) < 1e-4, at::where(span < 0, at::full_like(span, -1e-4), at::full_like(span, 1e-4)), span);
+  return at::where(at::abs(span) < 1e-4, at::where(span < 0, at::full_like(span, -1e-4), at::full_like(span, 1e-4)),
+                   span);
 }
 
 // Applies f to the colour channels of a colour image (alpha kept) or to a grayscale image.
@@ -24,7 +25,8 @@ NodeType make_histogram_range() {
   NodeType t;
   t.name = "histogram_range";
   t.category = "adjustment";
-  t.doc = "Compresses the value range: [0,1] maps linearly to [position - range/2, position + range/2], clipped to [0,1].";
+  t.doc =
+      "Compresses the value range: [0,1] maps linearly to [position - range/2, position + range/2], clipped to [0,1].";
   t.inputs = {def::input("input", SlotAccept::Gray, "Grayscale image.")};
   t.outputs = {def::output(OutputKindRule::Gray, "Remapped image.")};
   t.params = {def::real("range", 0.5, 0.0, 1.0, "Width of the output range."),
@@ -41,8 +43,9 @@ NodeType make_histogram_scan() {
   NodeType t;
   t.name = "histogram_scan";
   t.category = "adjustment";
-  t.doc = "Thresholds the image around a scanned position: a levels whose input black and white points close in "
-          "on the position as Contrast goes to 1. Higher Position keeps more of the image white.";
+  t.doc =
+      "Thresholds the image around a scanned position: a levels whose input black and white points close in "
+      "on the position as Contrast goes to 1. Higher Position keeps more of the image white.";
   t.inputs = {def::input("Input_1", SlotAccept::Gray, "Grayscale image.")};
   t.outputs = {def::output(OutputKindRule::Gray, "Scanned image in [0,1].")};
   t.params = {def::real("Position", 0.0, 0.0, 1.0, "Scan position: the share of the histogram that turns white."),
@@ -64,8 +67,9 @@ NodeType make_histogram_select() {
   NodeType t;
   t.name = "histogram_select";
   t.category = "adjustment";
-  t.doc = "Selects a band of values: white at position, falling to black at position +- range; contrast hardens the "
-          "falloff. Approximation: a triangular band sharpened linearly.";
+  t.doc =
+      "Selects a band of values: white at position, falling to black at position +- range; contrast hardens the "
+      "falloff. Approximation: a triangular band sharpened linearly.";
   t.inputs = {def::input("input", SlotAccept::Gray, "Grayscale image.")};
   t.outputs = {def::output(OutputKindRule::Gray, "Selection mask in [0,1].")};
   t.params = {def::real("position", 0.5, 0.0, 1.0, "Centre of the selected band."),
@@ -105,7 +109,8 @@ NodeType make_auto_levels() {
   t.doc = "Stretches the image so that its minimum becomes 0 and its maximum 1 (a flat image becomes 0.5).";
   t.inputs = {def::input("Input", SlotAccept::Gray, "Grayscale image.")};
   t.outputs = {def::output(OutputKindRule::Gray, "Normalized image.")};
-  t.params = {def::choice("Quality", {"low", "high"}, 1, "Accepted for compatibility: the minimum and maximum are always exact.")};
+  t.params = {def::choice("Quality", {"low", "high"}, 1,
+                          "Accepted for compatibility: the minimum and maximum are always exact.")};
   t.kernel = [](NodeContext& c) {
     at::Tensor x = c.in(0);
     at::Tensor mn = at::amin(x, {1, 2, 3}, true), mx = at::amax(x, {1, 2, 3}, true);
@@ -121,9 +126,10 @@ NodeType make_contrast_luminosity(bool color) {
   NodeType t;
   t.name = color ? "contrast_luminosity" : "contrast_luminosity_grayscale";
   t.category = "adjustment";
-  t.doc = "Contrast around mid grey, then a brightness offset: out = (x - 0.5) s + 0.5 + Luminosity, with slope "
-          "s = 1 / (1 - Contrast) for positive and 1 + Contrast for negative Contrast; clamped to [0,1]"
-          + std::string(color ? " (alpha passes through)" : "") + ". Approximation of Substance's curve.";
+  t.doc =
+      "Contrast around mid grey, then a brightness offset: out = (x - 0.5) s + 0.5 + Luminosity, with slope "
+      "s = 1 / (1 - Contrast) for positive and 1 + Contrast for negative Contrast; clamped to [0,1]" +
+      std::string(color ? " (alpha passes through)" : "") + ". Approximation of Substance's curve.";
   t.inputs = {def::input("Source", color ? SlotAccept::Color : SlotAccept::Gray, "Image to adjust.")};
   t.outputs = {def::output(color ? OutputKindRule::Color : OutputKindRule::Gray, "Adjusted image.")};
   t.params = {def::real("Contrast", 0.0, -1.0, 1.0, "Contrast: positive steepens, negative flattens towards grey."),
@@ -157,8 +163,9 @@ NodeType make_replace_color() {
   NodeType t;
   t.name = "replace_color";
   t.category = "adjustment";
-  t.doc = "Shifts every colour by TargetColor - SourceColor, so SourceColor becomes TargetColor; alpha passes through. "
-          "Approximation: Substance shifts hue, saturation and lightness rather than RGB.";
+  t.doc =
+      "Shifts every colour by TargetColor - SourceColor, so SourceColor becomes TargetColor; alpha passes through. "
+      "Approximation: Substance shifts hue, saturation and lightness rather than RGB.";
   t.inputs = {def::input("Input", SlotAccept::Color, "Colour image.")};
   t.outputs = {def::output(OutputKindRule::Color, "Recoloured image, clamped to [0,1].")};
   t.params = {def::vec("SourceColor", {0.5, 0.5, 0.5}, 0.0, 1.0, "Colour to replace (RGB)."),

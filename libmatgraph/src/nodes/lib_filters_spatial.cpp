@@ -18,8 +18,9 @@ NodeType make_blur_hq(bool color) {
   NodeType t;
   t.name = color ? "blur_hq" : "blur_hq_grayscale";
   t.category = "filter";
-  t.doc = "High-quality blur with wrap-around; Intensity is the blur radius (about two standard deviations) in pixels "
-          "of a 256 px map. Approximation: an exact Gaussian where Substance sums directional blurs.";
+  t.doc =
+      "High-quality blur with wrap-around; Intensity is the blur radius (about two standard deviations) in pixels "
+      "of a 256 px map. Approximation: an exact Gaussian where Substance sums directional blurs.";
   t.inputs = {def::input("Source", color ? SlotAccept::Color : SlotAccept::Gray, "Image to blur.")};
   t.outputs = {def::output(color ? OutputKindRule::Color : OutputKindRule::Gray, "Blurred image.")};
   t.params = {def::real("Intensity", 10.0, 0.0, 128.0, "Blur radius in pixels at 256 px."),
@@ -40,10 +41,11 @@ NodeType make_safe_transform(bool color) {
   NodeType t;
   t.name = color ? "safe_transform" : "safe_transform_grayscale";
   t.category = "filter";
-  t.doc = "Tiles, rotates and offsets the image so that the result still tiles. With tile_safe_rotation the rotation "
-          "is snapped to integer sampling matrices (tile steps per quarter turn, which may change the scale a little); "
-          "between two steps the two neighbouring matrices are cross-faded (Approximation: Substance snaps without "
-          "fading). Without it the rotation is exact (and the result tiles only at quarter turns).";
+  t.doc =
+      "Tiles, rotates and offsets the image so that the result still tiles. With tile_safe_rotation the rotation "
+      "is snapped to integer sampling matrices (tile steps per quarter turn, which may change the scale a little); "
+      "between two steps the two neighbouring matrices are cross-faded (Approximation: Substance snaps without "
+      "fading). Without it the rotation is exact (and the result tiles only at quarter turns).";
   t.inputs = {def::input("input", color ? SlotAccept::Color : SlotAccept::Gray, "Image to transform.")};
   t.outputs = {def::output(color ? OutputKindRule::Color : OutputKindRule::Gray, "Transformed image.")};
   t.params = {def::integer("tile", 1, 1, 64, "Number of repetitions across the tile."),
@@ -51,8 +53,10 @@ NodeType make_safe_transform(bool color) {
               def::vec("offset", {0, 0}, -16.0, 16.0, "Translation of the result in UV."),
               def::choice("offset_mode", {"manual", "random"}, 0, "random adds a seeded random offset to `offset`."),
               def::real("rotation", 0.0, -4.0, 4.0, "Rotation in turns."),
-              def::choice("mipmapmode", {"auto", "manual"}, 0, "auto: prefilter the input by the tiling factor; manual: by mipmaplevel."),
-              def::integer("mipmaplevel", 0, 0, 12, "manual mipmapmode: blur the input as mip level N would (2^N pixels at 512 px)."),
+              def::choice("mipmapmode", {"auto", "manual"}, 0,
+                          "auto: prefilter the input by the tiling factor; manual: by mipmaplevel."),
+              def::integer("mipmaplevel", 0, 0, 12,
+                           "manual mipmapmode: blur the input as mip level N would (2^N pixels at 512 px)."),
               def::randomseed()};
   t.uses_seed = true;
   t.kernel = [](NodeContext& c) {
@@ -99,9 +103,10 @@ NodeType make_slope_blur(const std::string& name, bool color) {
   NodeType t;
   t.name = name;
   t.category = "filter";
-  t.doc = "Blurs Source along the slope of Effect: Samples taps on a straight segment from each pixel down the "
-          "Effect gradient, Intensity x gradient / 16 UV long, averaged (blur) or reduced by max or min. "
-          "Approximation: Substance's exact tap spacing and intensity scale differ.";
+  t.doc =
+      "Blurs Source along the slope of Effect: Samples taps on a straight segment from each pixel down the "
+      "Effect gradient, Intensity x gradient / 16 UV long, averaged (blur) or reduced by max or min. "
+      "Approximation: Substance's exact tap spacing and intensity scale differ.";
   t.inputs = {def::input("Source", color ? SlotAccept::Color : SlotAccept::Gray, "Image to blur."),
               def::input("Effect", SlotAccept::Gray, "Grayscale map whose slope drives the blur.")};
   t.outputs = {def::output(color ? OutputKindRule::Color : OutputKindRule::Gray, "Blurred image.")};
@@ -135,8 +140,10 @@ NodeType make_mosaic() {
   NodeType t;
   t.name = "mosaic_grayscale";
   t.category = "filter";
-  t.doc = "Warps Source by following the slope of Effect: Samples steps, each moving the sampling point down the "
-          "Effect gradient at the current point by Intensity x gradient / (16 Samples) UV. Approximation of Substance's mosaic.";
+  t.doc =
+      "Warps Source by following the slope of Effect: Samples steps, each moving the sampling point down the "
+      "Effect gradient at the current point by Intensity x gradient / (16 Samples) UV. Approximation of Substance's "
+      "mosaic.";
   t.inputs = {def::input("Source", SlotAccept::Gray, "Image to warp."),
               def::input("Effect", SlotAccept::Gray, "Grayscale map whose slope drives the warp.")};
   t.outputs = {def::output(OutputKindRule::Gray, "Warped image.")};
@@ -163,19 +170,21 @@ NodeType make_non_uniform_blur() {
   NodeType t;
   t.name = "non_uniform_blur_grayscale";
   t.category = "filter";
-  t.doc = "Blur whose radius varies per pixel with Effect (black: sharp, white: Intensity pixels at 256 px). "
-          "Anisotropy stretches the kernel along Angle, Asymmetry shifts it along Angle. Approximation: six exact "
-          "(anisotropic Gaussian) blur levels interpolated per pixel; Samples and Blades (the bokeh shape) are accepted "
-          "but do not change the result.";
+  t.doc =
+      "Blur whose radius varies per pixel with Effect (black: sharp, white: Intensity pixels at 256 px). "
+      "Anisotropy stretches the kernel along Angle, Asymmetry shifts it along Angle. Approximation: six exact "
+      "(anisotropic Gaussian) blur levels interpolated per pixel; Samples and Blades (the bokeh shape) are accepted "
+      "but do not change the result.";
   t.inputs = {def::input("Source", SlotAccept::Gray, "Image to blur."),
               def::input("Effect", SlotAccept::Gray, "Grayscale map of the blur amount.")};
   t.outputs = {def::output(OutputKindRule::Gray, "Blurred image.")};
-  t.params = {def::real("Intensity", 0.2, 0.0, 64.0, "Largest blur radius (two standard deviations), pixels at 256 px."),
-              def::real("Anisotropy", 0.0, 0.0, 1.0, "0: round kernel; 1: a line along Angle."),
-              def::real("Asymmetry", 0.0, 0.0, 1.0, "Shift of the kernel along Angle, in kernel radii."),
-              def::real("Angle", 0.0, 0.0, 1.0, "Direction of anisotropy and asymmetry, in turns."),
-              def::integer("Samples", 4, 1, 16, "Accepted for compatibility (quality of Substance's sampling)."),
-              def::integer("Blades", 5, 1, 9, "Accepted for compatibility (bokeh polygon of Substance's kernel).")};
+  t.params = {
+      def::real("Intensity", 0.2, 0.0, 64.0, "Largest blur radius (two standard deviations), pixels at 256 px."),
+      def::real("Anisotropy", 0.0, 0.0, 1.0, "0: round kernel; 1: a line along Angle."),
+      def::real("Asymmetry", 0.0, 0.0, 1.0, "Shift of the kernel along Angle, in kernel radii."),
+      def::real("Angle", 0.0, 0.0, 1.0, "Direction of anisotropy and asymmetry, in turns."),
+      def::integer("Samples", 4, 1, 16, "Accepted for compatibility (quality of Substance's sampling)."),
+      def::integer("Blades", 5, 1, 9, "Accepted for compatibility (bokeh polygon of Substance's kernel).")};
   t.kernel = [](NodeContext& c) {
     at::Tensor src = c.in(0), eff = at::clamp(c.in(1), 0.0, 1.0);
     auto [kx, ky] = ops::fft_freqs(c.res, c.res, c.options());
@@ -209,14 +218,16 @@ NodeType make_edge_detect() {
   NodeType t;
   t.name = "edge_detect";
   t.category = "filter";
-  t.doc = "White lines along the contours of the input's shapes: the slope of the input (contrasted by tolerance) "
-          "blurred over edge_width pixels at 256 px, normalized so that a hard step gives 1, then softened by "
-          "edge_roundness. Approximation of Substance's distance-based edges.";
+  t.doc =
+      "White lines along the contours of the input's shapes: the slope of the input (contrasted by tolerance) "
+      "blurred over edge_width pixels at 256 px, normalized so that a hard step gives 1, then softened by "
+      "edge_roundness. Approximation of Substance's distance-based edges.";
   t.inputs = {def::input("input", SlotAccept::Gray, "Grayscale shapes.")};
   t.outputs = {def::output(OutputKindRule::Gray, "Edge mask in [0,1].")};
   t.params = {def::real("edge_width", 2.0, 0.0, 16.0, "Width of the edges, pixels at 256 px."),
               def::real("edge_roundness", 0.0, 0.0, 16.0, "Softening of the edges, pixels at 256 px."),
-              def::real("tolerance", 0.0, 0.0, 1.0, "Contrast applied to the input first: higher finds edges in soft gradients."),
+              def::real("tolerance", 0.0, 0.0, 1.0,
+                        "Contrast applied to the input first: higher finds edges in soft gradients."),
               def::boolean("invert", false, "Black edges on white.")};
   t.kernel = [](NodeContext& c) {
     at::Tensor k = 1.0 / (1.0 - 0.95 * at::clamp(c.f4("tolerance"), 0.0, 1.0));
@@ -227,7 +238,8 @@ NodeType make_edge_detect() {
     // A unit step blurred by sigma peaks at 1 / (sqrt(2 pi) sigma); the pixel grid and the central difference
     // widen the blur by about (5/12) h^2 in variance, so normalize by that effective width.
     const double h = 1.0 / static_cast<double>(c.res);
-    at::Tensor g = at::sqrt(gu * gu + gv * gv + 1e-12) * at::sqrt(sigma * sigma + (5.0 / 12.0) * h * h) * std::sqrt(kTwoPi);
+    at::Tensor g =
+        at::sqrt(gu * gu + gv * gv + 1e-12) * at::sqrt(sigma * sigma + (5.0 / 12.0) * h * h) * std::sqrt(kTwoPi);
     at::Tensor rs = px256(c.f4("edge_roundness")) * 0.5;
     at::Tensor soft = ops::gaussian_blur(g, rs) * (1.0 + rs / sigma);
     at::Tensor out = at::clamp(soft, 0.0, 1.0);
@@ -240,8 +252,9 @@ NodeType make_highpass() {
   NodeType t;
   t.name = "highpass_grayscale";
   t.category = "filter";
-  t.doc = "Keeps the detail finer than Radius: 0.5 + input - blur(input), clamped to [0,1]; the blur is Gaussian, "
-          "Radius pixels at 256 px (two standard deviations).";
+  t.doc =
+      "Keeps the detail finer than Radius: 0.5 + input - blur(input), clamped to [0,1]; the blur is Gaussian, "
+      "Radius pixels at 256 px (two standard deviations).";
   t.inputs = {def::input("Source", SlotAccept::Gray, "Grayscale image.")};
   t.outputs = {def::output(OutputKindRule::Gray, "High-passed image around mid grey.")};
   t.params = {def::real("Radius", 6.0, 0.0, 64.0, "Blur radius in pixels at 256 px.")};
@@ -263,7 +276,9 @@ NodeType make_vector_warp() {
   NodeType t;
   t.name = "vector_warp_grayscale";
   t.category = "filter";
-  t.doc = "Displaces the input by a vector map: out(x) = in(x + intensity (2 RG - 1)) in UV (green flipped for OpenGL maps).";
+  t.doc =
+      "Displaces the input by a vector map: out(x) = in(x + intensity (2 RG - 1)) in UV (green flipped for OpenGL "
+      "maps).";
   t.inputs = {def::input("input", SlotAccept::Gray, "Image to warp."),
               def::input("vector_map", SlotAccept::Color, "Vector map: red = u, green = v, 0.5 = no motion.")};
   t.outputs = {def::output(OutputKindRule::Gray, "Warped image.")};
@@ -282,8 +297,9 @@ NodeType make_vector_morph() {
   NodeType t;
   t.name = "vector_morph_grayscale";
   t.category = "filter";
-  t.doc = "Advects the input along a vector field (8 steps following the field, amount UV in all for a full-scale "
-          "vector). Without vector_field the input's own slope (/16) is used. Approximation of Substance's morph.";
+  t.doc =
+      "Advects the input along a vector field (8 steps following the field, amount UV in all for a full-scale "
+      "vector). Without vector_field the input's own slope (/16) is used. Approximation of Substance's morph.";
   t.inputs = {def::input("input", SlotAccept::Gray, "Image to morph."),
               def::input("vector_field", SlotAccept::Color, "Vector map: red = u, green = v, 0.5 = no motion.", false)};
   t.outputs = {def::output(OutputKindRule::Gray, "Morphed image.")};

@@ -18,10 +18,11 @@ NodeType make_patch() {
   NodeType t;
   t.name = "make_it_tile_patch_grayscale";
   t.category = "filter";
-  t.doc = "Covers the tile with patches cut from the source: a 2^Octave grid of round, soft-edged patches (Mask_Size, "
-          "Mask_Precision, Mask_Warping), jittered by Disorder and varied in size, rotation and luminosity, each showing "
-          "the source around its centre scaled by Pattern_size (%); the source shows between patches. Approximation: "
-          "Substance's patch placement and mask shapes differ.";
+  t.doc =
+      "Covers the tile with patches cut from the source: a 2^Octave grid of round, soft-edged patches (Mask_Size, "
+      "Mask_Precision, Mask_Warping), jittered by Disorder and varied in size, rotation and luminosity, each showing "
+      "the source around its centre scaled by Pattern_size (%); the source shows between patches. Approximation: "
+      "Substance's patch placement and mask shapes differ.";
   t.inputs = {def::input("Source", SlotAccept::Gray, "Grayscale image to cut patches from.")};
   t.outputs = {def::output(OutputKindRule::Gray, "Patched image.")};
   t.params = {def::integer("Octave", 1, 0, 5, "Patches per side: 2^Octave."),
@@ -56,8 +57,9 @@ NodeType make_patch() {
     const std::int64_t R = c.res, B = c.batch;
     auto maxd = [](const at::Tensor& x) { return at::max(x).item<double>(); };
     auto mind = [](const at::Tensor& x) { return at::min(x).item<double>(); };
-    const double reach_uv = std::min(0.5, maxd(ms) * std::min(10.0, 1.0 + 0.5 * maxd(sv)) * 0.7 * cell * (1.0 + 2.5 * maxd(at::abs(mw)))) +
-                            2.0 / static_cast<double>(R);
+    const double reach_uv =
+        std::min(0.5, maxd(ms) * std::min(10.0, 1.0 + 0.5 * maxd(sv)) * 0.7 * cell * (1.0 + 2.5 * maxd(at::abs(mw)))) +
+        2.0 / static_cast<double>(R);
     const double dis_lo = mind(dis), dis_hi = maxd(dis);
     std::vector<at::Tensor> idx_parts, num_parts, den_parts;
     at::Tensor num = at::zeros({B, 1, R, R}, o), den = at::zeros({B, 1, R, R}, o);
@@ -76,7 +78,8 @@ NodeType make_patch() {
       };
       auto [x0, W] = span(ix, rk(0).item<double>() - 0.5);
       auto [y0, H] = span(iy, rk(1).item<double>() - 0.5);
-      at::Tensor cols = at::remainder(at::arange(x0, x0 + W, at::kLong), R), rows = at::remainder(at::arange(y0, y0 + H, at::kLong), R);
+      at::Tensor cols = at::remainder(at::arange(x0, x0 + W, at::kLong), R),
+                 rows = at::remainder(at::arange(y0, y0 + H, at::kLong), R);
       at::Tensor uw = ((cols.to(o.dtype()) + 0.5) / static_cast<double>(R)).view({1, 1, 1, W});
       at::Tensor vw = ((rows.to(o.dtype()) + 0.5) / static_cast<double>(R)).view({1, 1, H, 1});
       at::Tensor dx = wrap_diff(uw, cx), dy = wrap_diff(vw, cy);
@@ -85,7 +88,8 @@ NodeType make_patch() {
       at::Tensor d = at::sqrt(dx * dx + dy * dy + 1e-12);
       // Outline: the radius varies with direction by a random first- and second-order wobble.
       at::Tensor ex = dx / d, ey = dy / d;
-      at::Tensor wob = (rk(4) - 0.5) * ex + (rk(5) - 0.5) * ey + (rk(6) - 0.5) * (ex * ex - ey * ey) + (rk(7) - 0.5) * 2.0 * ex * ey;
+      at::Tensor wob =
+          (rk(4) - 0.5) * ex + (rk(5) - 0.5) * ey + (rk(6) - 0.5) * (ex * ex - ey * ey) + (rk(7) - 0.5) * 2.0 * ex * ey;
       // Not below zero: a negative radius would turn the mask on everywhere out to the fade.
       at::Tensor Rm = at::clamp_min(ms * scale * (0.7 * cell) * (1.0 + mw * wob), 0.0);
       at::Tensor m = at::clamp((Rm - d) / (Rm * soft + 1e-6), 0.0, 1.0);
@@ -114,9 +118,10 @@ NodeType make_photo() {
   NodeType t;
   t.name = "make_it_tile_photo_grayscale";
   t.category = "filter";
-  t.doc = "Blends the image with copies of itself shifted by half a tile, horizontally then vertically, through soft "
-          "bands around the tile's edges (Mask_Size: band width, Mask_Precision: hardness, Mask_Warping: wavy band "
-          "outline, percent). Approximation: Substance hides seams of a non-tiling photo; here the input tiles already.";
+  t.doc =
+      "Blends the image with copies of itself shifted by half a tile, horizontally then vertically, through soft "
+      "bands around the tile's edges (Mask_Size: band width, Mask_Precision: hardness, Mask_Warping: wavy band "
+      "outline, percent). Approximation: Substance hides seams of a non-tiling photo; here the input tiles already.";
   t.inputs = {def::input("Source", SlotAccept::Gray, "Grayscale image.")};
   t.outputs = {def::output(OutputKindRule::Gray, "Blended image.")};
   t.params = {def::real("Mask_Size_H", 0.5, 0.0, 1.0, "Width of the horizontal blend band (1: the whole tile)."),

@@ -27,8 +27,7 @@ NodeType make_pbr_base_material() {
                def::output(OutputKindRule::Gray, "Ambient occlusion: white (none).", "ambientOcclusion"),
                def::output(OutputKindRule::Gray, "Height: flat mid-grey.", "height")};
   t.params = {def::vec("basecolor", {0.5, 0.5, 0.5, 1.0}, 0.0, 1.0, "Base colour (RGBA)."),
-              def::real("roughness", 0.5, 0.0, 1.0, "Roughness."),
-              def::real("metallic", 0.0, 0.0, 1.0, "Metallic.")};
+              def::real("roughness", 0.5, 0.0, 1.0, "Roughness."), def::real("metallic", 0.0, 0.0, 1.0, "Metallic.")};
   t.kernel = [](NodeContext& c) {
     const std::int64_t B = c.batch, R = c.res;
     const auto o = c.options();
@@ -55,8 +54,6 @@ NodeType make_pbr_base_material() {
 
 }  // namespace
 
-MATGRAPH_REGISTER_NODES(lib_materials) {
-  registry.add(make_pbr_base_material());
-}
+MATGRAPH_REGISTER_NODES(lib_materials) { registry.add(make_pbr_base_material()); }
 
 }  // namespace matgraph

@@ -65,12 +65,16 @@ NodeType make_hbao() {
   NodeType t;
   t.name = "hbao";
   t.category = "filter";
-  t.doc = "Ambient occlusion (HBAO) from a height map: for `samples` distances r up to `radius` (UV), the horizon elevation "
-          "towards the mean height at r (a Gaussian of sigma r/2) is e = 8 x height_depth x (blur - h) / r; AO = 1 - mean sin(atan(max(e, 0))). "
-          "Approximation: isotropic multi-scale blurred height differences instead of marching horizon rays.";
+  t.doc =
+      "Ambient occlusion (HBAO) from a height map: for `samples` distances r up to `radius` (UV), the horizon "
+      "elevation "
+      "towards the mean height at r (a Gaussian of sigma r/2) is e = 8 x height_depth x (blur - h) / r; AO = 1 - mean "
+      "sin(atan(max(e, 0))). "
+      "Approximation: isotropic multi-scale blurred height differences instead of marching horizon rays.";
   t.inputs = {def::input("input", SlotAccept::Gray, "Height map.")};
   t.outputs = {def::output(OutputKindRule::Gray, "Ambient occlusion in [0,1]: white open, dark occluded.")};
-  t.params = {def::real("height_depth", 0.1, 0.0, 1.0, "Depth of the relief: a white pixel is 8 x height_depth tile widths high."),
+  t.params = {def::real("height_depth", 0.1, 0.0, 1.0,
+                        "Depth of the relief: a white pixel is 8 x height_depth tile widths high."),
               def::real("radius", 0.1, 0.0, 1.0, "Farthest distance that occludes, in UV."),
               def::integer("samples", 8, 1, 32, "Number of distances sampled between 0 and radius (quality)."),
               def::boolean("gpu_optim", true, "Substance's GPU optimisation switch; no effect here.")};
@@ -95,14 +99,19 @@ NodeType make_ambient_occlusion_2() {
   NodeType t;
   t.name = "ambient_occlusion_2";
   t.category = "filter";
-  t.doc = "Ambient occlusion from a height map: the height below its surroundings at three scales (Gaussians of sigma spreading, "
-          "spreading/3, spreading/9 in UV), weighted 1 + equalizer (low, mid, high), AO = 1 - 1.5 x sum, then levels (low, mid, high input "
-          "levels; mid is the input mapped to 0.5). Approximation: a multi-scale blurred height difference, not Substance's exact filter.";
+  t.doc =
+      "Ambient occlusion from a height map: the height below its surroundings at three scales (Gaussians of sigma "
+      "spreading, "
+      "spreading/3, spreading/9 in UV), weighted 1 + equalizer (low, mid, high), AO = 1 - 1.5 x sum, then levels (low, "
+      "mid, high input "
+      "levels; mid is the input mapped to 0.5). Approximation: a multi-scale blurred height difference, not "
+      "Substance's exact filter.";
   t.inputs = {def::input("Source", SlotAccept::Gray, "Height map.")};
   t.outputs = {def::output(OutputKindRule::Gray, "Ambient occlusion in [0,1].", "ambient_occlusion")};
-  t.params = {def::real("spreading", 0.15, 0.0, 1.0, "Size of the occlusion, in UV."),
-              def::vec("equalizer", {0, 0, 0}, -1.0, 1.0, "Gain offsets of the low, medium and high frequency occlusion."),
-              def::vec("levels", {0, 0.5, 1}, 0.0, 1.0, "Input levels of the result: low, mid (maps to 0.5), high.")};
+  t.params = {
+      def::real("spreading", 0.15, 0.0, 1.0, "Size of the occlusion, in UV."),
+      def::vec("equalizer", {0, 0, 0}, -1.0, 1.0, "Gain offsets of the low, medium and high frequency occlusion."),
+      def::vec("levels", {0, 0.5, 1}, 0.0, 1.0, "Input levels of the result: low, mid (maps to 0.5), high.")};
   t.kernel = [](NodeContext& c) {
     at::Tensor h = c.in(0);
     at::Tensor spread = c.f4("spreading").clamp_min(1e-4);
@@ -129,11 +138,14 @@ NodeType make_curvature() {
   NodeType t;
   t.name = "curvature";
   t.category = "filter";
-  t.doc = "Curvature of a normal map: 0.5 + intensity x (d nx/du + d ny/dv) / 512, clamped to [0,1] (white convex, black concave), "
-          "the divergence in UV units (per pixel at 256 px, halved). Approximation: Substance's gain per pixel differs.";
+  t.doc =
+      "Curvature of a normal map: 0.5 + intensity x (d nx/du + d ny/dv) / 512, clamped to [0,1] (white convex, black "
+      "concave), "
+      "the divergence in UV units (per pixel at 256 px, halved). Approximation: Substance's gain per pixel differs.";
   t.inputs = {def::input("Input", SlotAccept::Color, "Tangent-space normal map.")};
   t.outputs = {def::output(OutputKindRule::Gray, "Curvature, mid grey flat.", "Output")};
-  t.params = {def::choice("normal_format", kNormalFormats, 0, "Convention of the input: DirectX (green down) or OpenGL (green up)."),
+  t.params = {def::choice("normal_format", kNormalFormats, 0,
+                          "Convention of the input: DirectX (green down) or OpenGL (green up)."),
               def::real("intensity", 1.0, 0.0, 16.0, "Gain of the curvature.")};
   t.kernel = [](NodeContext& c) {
     Normal n = decode(c.in(0), c.i("normal_format") == 1);
@@ -146,11 +158,14 @@ NodeType make_curvature_smooth() {
   NodeType t;
   t.name = "curvature_smooth";
   t.category = "filter";
-  t.doc = "Smooth curvature of a normal map: the scale-normalised divergence of the normal, 0.5 + mean over sigma = 1, 2, 4, 8, 16 px "
-          "(at 256 px) of sigma x div(blur(normal, sigma)), clamped to [0,1]. Approximation: Substance's filter differs.";
+  t.doc =
+      "Smooth curvature of a normal map: the scale-normalised divergence of the normal, 0.5 + mean over sigma = 1, 2, "
+      "4, 8, 16 px "
+      "(at 256 px) of sigma x div(blur(normal, sigma)), clamped to [0,1]. Approximation: Substance's filter differs.";
   t.inputs = {def::input("input", SlotAccept::Color, "Tangent-space normal map.")};
   t.outputs = {def::output(OutputKindRule::Gray, "Curvature, mid grey flat; white convex.", "height")};
-  t.params = {def::choice("normal_format", kNormalFormats, 0, "Convention of the input: DirectX (green down) or OpenGL (green up).")};
+  t.params = {def::choice("normal_format", kNormalFormats, 0,
+                          "Convention of the input: DirectX (green down) or OpenGL (green up).")};
   t.kernel = [](NodeContext& c) {
     Normal n = decode(c.in(0), c.i("normal_format") == 1);
     at::Tensor sum;
@@ -173,14 +188,20 @@ NodeType make_normal_to_height() {
   NodeType t;
   t.name = "normal_to_height";
   t.category = "filter";
-  t.doc = "Height from a normal map: the periodic least-squares integration of the slopes (-nx/nz, -ny/nz) in the Fourier domain, "
-          "split into low (below ~8 cycles per tile), medium and high (above ~32) frequencies weighted 2 x Relief_Balance, centred and "
-          "scaled so the largest deviation is global_opacity / 2 around 0.5. Approximation: per-image normalisation, our band split.";
+  t.doc =
+      "Height from a normal map: the periodic least-squares integration of the slopes (-nx/nz, -ny/nz) in the Fourier "
+      "domain, "
+      "split into low (below ~8 cycles per tile), medium and high (above ~32) frequencies weighted 2 x Relief_Balance, "
+      "centred and "
+      "scaled so the largest deviation is global_opacity / 2 around 0.5. Approximation: per-image normalisation, our "
+      "band split.";
   t.inputs = {def::input("Input", SlotAccept::Color, "Tangent-space normal map.")};
   t.outputs = {def::output(OutputKindRule::Gray, "Height in [0,1].", "height")};
-  t.params = {def::choice("normal_format", kNormalFormats, 0, "Convention of the input: DirectX (green down) or OpenGL (green up)."),
-              def::vec("Relief_Balance", {0.5, 0.5, 0.5}, 0.0, 1.0, "Weights of the low, medium and high frequency relief."),
-              def::real("global_opacity", 1.0, 0.0, 1.0, "Contrast of the height around mid grey.")};
+  t.params = {
+      def::choice("normal_format", kNormalFormats, 0,
+                  "Convention of the input: DirectX (green down) or OpenGL (green up)."),
+      def::vec("Relief_Balance", {0.5, 0.5, 0.5}, 0.0, 1.0, "Weights of the low, medium and high frequency relief."),
+      def::real("global_opacity", 1.0, 0.0, 1.0, "Contrast of the height around mid grey.")};
   t.kernel = [](NodeContext& c) {
     Normal n = decode(c.in(0), c.i("normal_format") == 1);
     at::Tensor nz = n.z.clamp_min(0.1);
@@ -212,9 +233,11 @@ NodeType make_normal_combine() {
   NodeType t;
   t.name = "normal_combine";
   t.category = "filter";
-  t.doc = "Combines two normal maps: whiteout (xy added, z multiplied), channel (xy added, z of the first) or detail oriented "
-          "(reoriented normal mapping: the second map's detail rotated onto the first); renormalised. "
-          "Approximation: the order of Substance's technique choices is assumed.";
+  t.doc =
+      "Combines two normal maps: whiteout (xy added, z multiplied), channel (xy added, z of the first) or detail "
+      "oriented "
+      "(reoriented normal mapping: the second map's detail rotated onto the first); renormalised. "
+      "Approximation: the order of Substance's technique choices is assumed.";
   t.inputs = {def::input("Input", SlotAccept::Color, "Base normal map."),
               def::input("Input_1", SlotAccept::Color, "Detail normal map.")};
   t.outputs = {def::output(OutputKindRule::Color, "Combined normal map.", "normal")};
@@ -243,13 +266,16 @@ NodeType make_normal_blend() {
   NodeType t;
   t.name = "normal_blend";
   t.category = "filter";
-  t.doc = "Blends a foreground normal map over a background one: the vectors are mixed by Opacity (times the mask when Use_Mask) "
-          "and renormalised.";
+  t.doc =
+      "Blends a foreground normal map over a background one: the vectors are mixed by Opacity (times the mask when "
+      "Use_Mask) "
+      "and renormalised.";
   // NormalBG accepts Any (a grayscale image is read as grey RGB, as a colour slot would promote it);
   // slots are matched by name on import, so their order is free.
-  t.inputs = {def::input("NormalFG", SlotAccept::Color, "Foreground normal map."),
-              def::input("Mask", SlotAccept::Gray, "Optional grayscale mask of the foreground (white where absent).", false),
-              def::input("NormalBG", SlotAccept::Any, "Background normal map.")};
+  t.inputs = {
+      def::input("NormalFG", SlotAccept::Color, "Foreground normal map."),
+      def::input("Mask", SlotAccept::Gray, "Optional grayscale mask of the foreground (white where absent).", false),
+      def::input("NormalBG", SlotAccept::Any, "Background normal map.")};
   t.outputs = {def::output(OutputKindRule::Color, "Blended normal map.")};
   t.params = {def::real("Opacity", 0.5, 0.0, 1.0, "Weight of the foreground."),
               def::boolean("Use_Mask", true, "Multiply the opacity by the mask input.")};
@@ -278,8 +304,10 @@ NodeType make_normal_color() {
   NodeType t;
   t.name = "normal_color";
   t.category = "generator";
-  t.doc = "A uniform normal-map colour: the normal tilted by Slope_Angle (turns, 0.25 = 90 degrees) towards Direction (turns, 0 = +x, "
-          "0.25 = +y), n = (sin s cos d, sin s sin d, cos s); Invert_Y flips green.";
+  t.doc =
+      "A uniform normal-map colour: the normal tilted by Slope_Angle (turns, 0.25 = 90 degrees) towards Direction "
+      "(turns, 0 = +x, "
+      "0.25 = +y), n = (sin s cos d, sin s sin d, cos s); Invert_Y flips green.";
   t.outputs = {def::output(OutputKindRule::Color, "Uniform normal map.")};
   t.params = {def::real("Direction", 0.0, 0.0, 1.0, "Direction of the tilt, in turns."),
               def::real("Slope_Angle", 0.0, 0.0, 0.25, "Tilt from straight up, in turns."),
@@ -308,8 +336,10 @@ NodeType make_bmr_to_dsg() {
   NodeType t;
   t.name = "basecolor_metallic_roughness_to_diffuse_specular_glossiness";
   t.category = "filter";
-  t.doc = "Metallic/roughness to specular/glossiness PBR maps: in linear colour, diffuse = basecolor (1 - metallic), specular = "
-          "lerp(0.04, basecolor, metallic); both back to sRGB; glossiness = 1 - roughness.";
+  t.doc =
+      "Metallic/roughness to specular/glossiness PBR maps: in linear colour, diffuse = basecolor (1 - metallic), "
+      "specular = "
+      "lerp(0.04, basecolor, metallic); both back to sRGB; glossiness = 1 - roughness.";
   t.inputs = {def::input("basecolor", SlotAccept::Color, "Base colour (sRGB)."),
               def::input("metallic", SlotAccept::Gray, "Metallic map."),
               def::input("roughness", SlotAccept::Gray, "Roughness map.")};
@@ -330,17 +360,28 @@ NodeType make_metal_reflectance() {
   NodeType t;
   t.name = "pbr_metal_reflectance";
   t.category = "generator";
-  t.doc = "Uniform sRGB base colour of a common metal (measured reflectance at normal incidence). "
-          "Approximation: the order of Substance's metal list is assumed.";
+  t.doc =
+      "Uniform sRGB base colour of a common metal (measured reflectance at normal incidence). "
+      "Approximation: the order of Substance's metal list is assumed.";
   t.outputs = {def::output(OutputKindRule::Color, "Uniform metal colour.")};
-  t.params = {def::choice("metal_colors", {"iron", "silver", "aluminium", "gold", "copper", "chromium", "nickel", "titanium", "cobalt", "platinum"},
-                          0, "The metal.")};
+  t.params = {def::choice(
+      "metal_colors",
+      {"iron", "silver", "aluminium", "gold", "copper", "chromium", "nickel", "titanium", "cobalt", "platinum"}, 0,
+      "The metal.")};
   t.kernel = [](NodeContext& c) {
-    static const std::array<std::array<double, 3>, 10> rgb = {{{198, 198, 200}, {252, 250, 245}, {245, 246, 246}, {255, 226, 155},
-                                                               {250, 208, 192}, {196, 197, 197}, {211, 202, 186}, {194, 186, 177},
-                                                               {211, 210, 207}, {213, 208, 200}}};
+    static const std::array<std::array<double, 3>, 10> rgb = {{{198, 198, 200},
+                                                               {252, 250, 245},
+                                                               {245, 246, 246},
+                                                               {255, 226, 155},
+                                                               {250, 208, 192},
+                                                               {196, 197, 197},
+                                                               {211, 202, 186},
+                                                               {194, 186, 177},
+                                                               {211, 210, 207},
+                                                               {213, 208, 200}}};
     const auto& v = rgb[static_cast<std::size_t>(std::clamp<std::int64_t>(c.i("metal_colors"), 0, 9))];
-    at::Tensor col = at::tensor(std::vector<double>{v[0] / 255.0, v[1] / 255.0, v[2] / 255.0, 1.0}, c.options()).view({1, 4, 1, 1});
+    at::Tensor col =
+        at::tensor(std::vector<double>{v[0] / 255.0, v[1] / 255.0, v[2] / 255.0, 1.0}, c.options()).view({1, 4, 1, 1});
     c.outputs = {col.expand({c.batch, 4, c.res, c.res}).contiguous()};
   };
   return t;

@@ -47,10 +47,13 @@ NodeType make_brick_generator() {
       def::vec("Bevel", {0.15, 0.15, 0.5, 0.0}, 0.0, 1.0,
                "x, y: bevel width along X and Y as a share of half a brick; z: profile, 0 linear to 1 smooth "
                "(smoothstep); w: corner rounding, 0 square to 1 round."),
-      def::boolean("Keep_Ratio", true, "true: the bevel widths are shares of half the shorter brick side, so X and Y bevels look alike."),
-      def::vec("Gap", {0.05, 0.1}, 0.0, 1.0, "Gap between bricks along X and Y as a share of a brick's width and height."),
-      def::vec("Middle_Size", {0.5, 0.5}, 0.0, 1.0,
-               "Share of every other column (x) and row (y) in each pair; 0.5 makes all bricks equal (even counts only)."),
+      def::boolean("Keep_Ratio", true,
+                   "true: the bevel widths are shares of half the shorter brick side, so X and Y bevels look alike."),
+      def::vec("Gap", {0.05, 0.1}, 0.0, 1.0,
+               "Gap between bricks along X and Y as a share of a brick's width and height."),
+      def::vec(
+          "Middle_Size", {0.5, 0.5}, 0.0, 1.0,
+          "Share of every other column (x) and row (y) in each pair; 0.5 makes all bricks equal (even counts only)."),
       def::vec("Height", {1.0, 1.0, 0.0, 0.0}, 0.0, 1.0,
                "x, y: each brick's top height is drawn between x and y; z: height at the foot of the bevel as a share "
                "of the top; w: share of bricks darkened to half height."),
@@ -58,7 +61,8 @@ NodeType make_brick_generator() {
                "x, y: height change across a brick along X and Y (share of its height); z: randomness, 0 every brick "
                "the same slope to 1 a random factor in [-1, 1] per brick; w: pivot of the slope inside the brick."),
       def::vec("Offset", {0.5, 0.0}, 0.0, 1.0, "x: shift of every other row in brick widths; y: random shift per row."),
-      def::boolean("Non_Square_Expansion", true, "Compensates non-square outputs in Substance; no effect here (outputs are square)."),
+      def::boolean("Non_Square_Expansion", true,
+                   "Compensates non-square outputs in Substance; no effect here (outputs are square)."),
       def::randomseed()};
   t.uses_seed = true;
   t.kernel = [](NodeContext& c) {
@@ -125,8 +129,6 @@ NodeType make_brick_generator() {
 
 }  // namespace
 
-MATGRAPH_REGISTER_NODES(lib_patterns_bricks) {
-  registry.add(make_brick_generator());
-}
+MATGRAPH_REGISTER_NODES(lib_patterns_bricks) { registry.add(make_brick_generator()); }
 
 }  // namespace matgraph

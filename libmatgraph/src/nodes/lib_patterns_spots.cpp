@@ -35,7 +35,8 @@ NodeType make_spots(const SpotsPreset& p) {
   t.doc = p.doc;
   t.outputs = {def::output(OutputKindRule::Gray, "Black and white spots in [0,1], mean about 0.5.")};
   t.params = {def::integer("scale", 1, 1, 64, "Multiplies the number of spots across the tile."),
-              def::real("Disorder", 0.0, 0.0, 100.0, "Moves the pattern continuously (percent of a full random turn of every lattice gradient)."),
+              def::real("Disorder", 0.0, 0.0, 100.0,
+                        "Moves the pattern continuously (percent of a full random turn of every lattice gradient)."),
               def::real("disorder", 0.0, 0.0, 1.0, "The same as Disorder, in the older 0-1 units (the two add up)."),
               def::randomseed()};
   t.uses_seed = true;
@@ -51,9 +52,11 @@ NodeType make_spots(const SpotsPreset& p) {
       l2 += amp * amp;
       // Octaves finer than 4 pixels would alias: fade them out between 4 and 2 pixels.
       // The first octave is always drawn.
-      const double band = k == 0 ? 1.0 : std::clamp((static_cast<double>(c.res) / static_cast<double>(cells) - 2.0) / 2.0, 0.0, 1.0);
+      const double band =
+          k == 0 ? 1.0 : std::clamp((static_cast<double>(c.res) / static_cast<double>(cells) - 2.0) / 2.0, 0.0, 1.0);
       if (band <= 0.0) break;
-      at::Tensor n = ops::perlin(c.res, cells, spot_angles(c.seed() + 7919 * (k + 1), cells, turn, o), o) * (amp * band);
+      at::Tensor n =
+          ops::perlin(c.res, cells, spot_angles(c.seed() + 7919 * (k + 1), cells, turn, o), o) * (amp * band);
       sum = sum.defined() ? sum + n : n;
     }
     at::Tensor n = sum / std::sqrt(l2);
@@ -69,10 +72,11 @@ NodeType make_bnw_spots_1() {
                      2, 4, 0.55, 2.2});
 }
 NodeType make_bnw_spots_2() {
-  return make_spots({"bnw_spots_2",
-                     "Medium black and white spots with fine detail: a fractal sum of gradient noise octaves, contrasted. "
-                     "Approximation: Substance's octave weights and contrast are matched by eye.",
-                     4, 3, 0.6, 1.8});
+  return make_spots(
+      {"bnw_spots_2",
+       "Medium black and white spots with fine detail: a fractal sum of gradient noise octaves, contrasted. "
+       "Approximation: Substance's octave weights and contrast are matched by eye.",
+       4, 3, 0.6, 1.8});
 }
 NodeType make_bnw_spots_3() {
   return make_spots({"bnw_spots_3",
@@ -94,12 +98,14 @@ NodeType make_cells_1() {
   NodeType t;
   t.name = "cells_1";
   t.category = "generator";
-  t.doc = "Cells: bright cell interiors falling to black at the borders between neighbouring cells (f2 - f1 Worley). "
-          "Approximation: Substance's profile and Distance units are matched by eye.";
+  t.doc =
+      "Cells: bright cell interiors falling to black at the borders between neighbouring cells (f2 - f1 Worley). "
+      "Approximation: Substance's profile and Distance units are matched by eye.";
   t.outputs = {def::output(OutputKindRule::Gray, "Cells in [0,1].")};
   t.params = {def::integer("scale", 8, 1, 128, "Cells across the tile."),
               def::real("Disorder", 100.0, 0.0, 100.0, "Jitter of the cell centres in percent: 0 is a regular grid."),
-              def::integer("Distance", 10, 1, 100, "Width of the ramp from the border to white, in hundredths of a cell (times 5)."),
+              def::integer("Distance", 10, 1, 100,
+                           "Width of the ramp from the border to white, in hundredths of a cell (times 5)."),
               def::randomseed()};
   t.uses_seed = true;
   t.kernel = [](NodeContext& c) {
@@ -114,12 +120,12 @@ NodeType make_cells_2() {
   NodeType t;
   t.name = "cells_2";
   t.category = "generator";
-  t.doc = "Cell borders: white cells separated by black lines of `edge_width` (f2 - f1 Worley). "
-          "Approximation: Substance's profile is matched by eye.";
+  t.doc =
+      "Cell borders: white cells separated by black lines of `edge_width` (f2 - f1 Worley). "
+      "Approximation: Substance's profile is matched by eye.";
   t.outputs = {def::output(OutputKindRule::Gray, "Cells in [0,1].")};
   t.params = {def::integer("scale", 8, 1, 128, "Cells across the tile."),
-              def::real("edge_width", 0.1, 0.0, 1.0, "Width of the dark border lines, in cells."),
-              def::randomseed()};
+              def::real("edge_width", 0.1, 0.0, 1.0, "Width of the dark border lines, in cells."), def::randomseed()};
   t.uses_seed = true;
   t.kernel = [](NodeContext& c) {
     at::Tensor one = at::ones({c.batch, 1}, c.options());
@@ -134,8 +140,9 @@ NodeType make_cells_3() {
   NodeType t;
   t.name = "cells_3";
   t.category = "generator";
-  t.doc = "Soft round cells: 1 at each cell centre falling towards the borders (1 - f1 Worley), with adjustable hardness. "
-          "Approximation: Substance's profile and Distance units are matched by eye.";
+  t.doc =
+      "Soft round cells: 1 at each cell centre falling towards the borders (1 - f1 Worley), with adjustable hardness. "
+      "Approximation: Substance's profile and Distance units are matched by eye.";
   t.outputs = {def::output(OutputKindRule::Gray, "Cells in [0,1].")};
   t.params = {def::integer("scale", 8, 1, 128, "Cells across the tile."),
               def::real("Disorder", 100.0, 0.0, 100.0, "Jitter of the cell centres in percent."),
@@ -159,8 +166,9 @@ NodeType make_cells_4() {
   NodeType t;
   t.name = "cells_4";
   t.category = "generator";
-  t.doc = "Distance cells: 0 at each cell centre rising towards the borders (f1 Worley). "
-          "Approximation: Substance's profile is matched by eye.";
+  t.doc =
+      "Distance cells: 0 at each cell centre rising towards the borders (f1 Worley). "
+      "Approximation: Substance's profile is matched by eye.";
   t.outputs = {def::output(OutputKindRule::Gray, "Cells in [0,1].")};
   t.params = {def::integer("scale", 8, 1, 128, "Cells across the tile."),
               def::real("disorder", 1.0, 0.0, 1.0, "Jitter of the cell centres: 0 is a regular grid."),
@@ -209,11 +217,13 @@ NodeType make_gradient_linear_3() {
   NodeType t;
   t.name = "gradient_linear_3";
   t.category = "generator";
-  t.doc = "A ramp from black up to white at `position` and back down to black, repeated `Tiling` times across the tile.";
+  t.doc =
+      "A ramp from black up to white at `position` and back down to black, repeated `Tiling` times across the tile.";
   t.outputs = {def::output(OutputKindRule::Gray, "The ramp.")};
   t.params = {def::integer("Tiling", 1, 1, 64, "Number of ramps across the tile."),
               def::real("position", 0.5, 0.0, 1.0, "Where the white peak lies within each ramp."),
-              def::integer("rotation", 0, 0, 3, "Quarter turns: 0 ramps left to right, 1 top to bottom, 2 right to left, 3 bottom to top.")};
+              def::integer("rotation", 0, 0, 3,
+                           "Quarter turns: 0 ramps left to right, 1 top to bottom, 2 right to left, 3 bottom to top.")};
   t.kernel = [](NodeContext& c) {
     at::Tensor x = ramp_coord(c.res, c.i("rotation"), c.i("Tiling"), c.options());
     at::Tensor p = c.f4("position");

@@ -12,11 +12,13 @@ namespace {
 
 // A fractal sum of Perlin octaves from `cells` lattice cells per tile (B x 1 x R x R); the first
 // octave is always drawn, finer ones fade out below 4 pixels per cell.
-at::Tensor grunge_fractal(std::int64_t res, std::int64_t seed, std::int64_t cells, int octaves, double rough, const at::TensorOptions& o) {
+at::Tensor grunge_fractal(std::int64_t res, std::int64_t seed, std::int64_t cells, int octaves, double rough,
+                          const at::TensorOptions& o) {
   at::Tensor sum;
   for (int k = 0; k < octaves; ++k) {
     const std::int64_t n = cells << k;
-    const double band = k == 0 ? 1.0 : std::clamp((static_cast<double>(res) / static_cast<double>(n) - 2.0) / 2.0, 0.0, 1.0);
+    const double band =
+        k == 0 ? 1.0 : std::clamp((static_cast<double>(res) / static_cast<double>(n) - 2.0) / 2.0, 0.0, 1.0);
     if (band <= 0.0) break;
     at::Tensor a = ops::uniform_tensor(seed + 15485863 * (k + 1), {1, n * n}, o) * (2.0 * M_PI);
     at::Tensor p = ops::perlin(res, n, a, o) * (std::pow(rough, k) * band);
@@ -34,7 +36,8 @@ at::Tensor grunge_standardise(const at::Tensor& x) {
 // Worley f2 - f1 (cell units) of an S x S jittered grid: 0 on the borders between cells. 1 x 1 x R x R.
 at::Tensor grunge_borders(std::int64_t res, std::int64_t seed, std::int64_t S, const at::TensorOptions& o) {
   const double fs = static_cast<double>(S);
-  at::Tensor jx = ops::uniform_tensor(seed, {1, S * S}, o) - 0.5, jy = ops::uniform_tensor(seed + 1, {1, S * S}, o) - 0.5;
+  at::Tensor jx = ops::uniform_tensor(seed, {1, S * S}, o) - 0.5,
+             jy = ops::uniform_tensor(seed + 1, {1, S * S}, o) - 0.5;
   auto [u, v] = ops::uv_grid(res, o);
   at::Tensor x = (u * fs).reshape({1, res * res}), y = (v * fs).reshape({1, res * res});
   at::Tensor cx = at::floor(x), cy = at::floor(y);
@@ -70,15 +73,19 @@ NodeType make_grunge(const GrungePreset& p) {
   NodeType t;
   t.name = name;
   t.category = "generator";
-  t.doc = std::string("Grunge map ") + std::to_string(p.number) + ": " + p.look +
-          ", with balance, contrast and invert. Approximation: a procedural look-alike, not Substance's bitmap-based map.";
+  t.doc =
+      std::string("Grunge map ") + std::to_string(p.number) + ": " + p.look +
+      ", with balance, contrast and invert. Approximation: a procedural look-alike, not Substance's bitmap-based map.";
   t.outputs = {def::output(OutputKindRule::Gray, "The grunge in [0,1].")};
-  t.params = {def::real("balance", 0.5, 0.0, 1.0, "Shifts the grey levels: higher is brighter."),
-              def::real("contrast", 0.0, 0.0, 1.0, "Steepens the grey levels around mid grey (1: nearly black and white)."),
-              def::boolean("invert", false, "Inverts the result."),
-              def::real("cracks", p.cracks, 0.0, 1.0, "Darkens thin crack lines along the borders of random cells."),
-              def::boolean("non_square_expansion", false, "Substance's compensation for non-square outputs; matgraph outputs are square, so it has no effect."),
-              def::randomseed()};
+  t.params = {
+      def::real("balance", 0.5, 0.0, 1.0, "Shifts the grey levels: higher is brighter."),
+      def::real("contrast", 0.0, 0.0, 1.0, "Steepens the grey levels around mid grey (1: nearly black and white)."),
+      def::boolean("invert", false, "Inverts the result."),
+      def::real("cracks", p.cracks, 0.0, 1.0, "Darkens thin crack lines along the borders of random cells."),
+      def::boolean(
+          "non_square_expansion", false,
+          "Substance's compensation for non-square outputs; matgraph outputs are square, so it has no effect."),
+      def::randomseed()};
   t.uses_seed = true;
   const GrungePreset g = p;
   t.kernel = [g](NodeContext& c) {
@@ -93,7 +100,9 @@ NodeType make_grunge(const GrungePreset& p) {
         n = ops::line_blur(n, len, ang);
         break;
       }
-      case Style::Cellular: n = grunge_standardise(grunge_borders(R, seed + 7, g.cells * 2, o)) + 0.6 * grunge_standardise(n); break;
+      case Style::Cellular:
+        n = grunge_standardise(grunge_borders(R, seed + 7, g.cells * 2, o)) + 0.6 * grunge_standardise(n);
+        break;
       default: break;
     }
     at::Tensor x = grunge_standardise(n) * 0.18 + 0.5;  // about [0,1], mean 0.5

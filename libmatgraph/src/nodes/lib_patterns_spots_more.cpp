@@ -20,15 +20,16 @@ at::Tensor angles(std::int64_t seed, std::int64_t cells, const at::Tensor& turn,
 // A fractal sum of Perlin octaves from `cells` lattice cells per tile, normalised to unit-ish
 // amplitude (B x 1 x R x R, about +-1). The first octave is always drawn; finer ones fade out
 // below 4 pixels per cell.
-at::Tensor fractal(std::int64_t res, std::int64_t seed, std::int64_t cells, int octaves, double rough, const at::Tensor& turn,
-                   const at::TensorOptions& o) {
+at::Tensor fractal(std::int64_t res, std::int64_t seed, std::int64_t cells, int octaves, double rough,
+                   const at::Tensor& turn, const at::TensorOptions& o) {
   at::Tensor sum;
   double l2 = 0.0;
   for (int k = 0; k < octaves; ++k) {
     const std::int64_t n = cells << k;
     const double amp = std::pow(rough, k);
     l2 += amp * amp;
-    const double band = k == 0 ? 1.0 : std::clamp((static_cast<double>(res) / static_cast<double>(n) - 2.0) / 2.0, 0.0, 1.0);
+    const double band =
+        k == 0 ? 1.0 : std::clamp((static_cast<double>(res) / static_cast<double>(n) - 2.0) / 2.0, 0.0, 1.0);
     if (band <= 0.0) break;
     at::Tensor p = ops::perlin(res, n, angles(seed + 104729 * (k + 1), n, turn, o), o) * (amp * band);
     sum = sum.defined() ? sum + p : p;
@@ -47,17 +48,20 @@ at::Tensor standardise(const at::Tensor& x) {
 
 // Random values on an nx x ny grid (rows along u), interpolated with a quintic fade along the rows and
 // a mix of a steep step and the fade across them (smooth: B x 1 in [0,1]). B x 1 x R x R.
-at::Tensor grid_streaks(std::int64_t R, std::int64_t B, std::int64_t nx, std::int64_t ny, std::int64_t seed, const at::Tensor& smooth,
-                        const at::TensorOptions& o) {
+at::Tensor grid_streaks(std::int64_t R, std::int64_t B, std::int64_t nx, std::int64_t ny, std::int64_t seed,
+                        const at::Tensor& smooth, const at::TensorOptions& o) {
   at::Tensor vals = ops::uniform_tensor(seed, {1, nx * ny}, o);
   auto [u, v] = ops::uv_grid(R, o);
-  at::Tensor x = (u * static_cast<double>(nx) - 0.5).reshape({1, R * R}), y = (v * static_cast<double>(ny) - 0.5).reshape({1, R * R});
+  at::Tensor x = (u * static_cast<double>(nx) - 0.5).reshape({1, R * R}),
+             y = (v * static_cast<double>(ny) - 0.5).reshape({1, R * R});
   at::Tensor x0 = at::floor(x), y0 = at::floor(y);
   at::Tensor tx = ops::fade(x - x0), ty = y - y0;
   at::Tensor wy = ops::mix(at::clamp((ty - 0.5) * 8.0 + 0.5, 0.0, 1.0), ops::fade(ty), smooth);  // (B, RR)
   auto at_cell = [&](const at::Tensor& cx, const at::Tensor& cy) {
-    at::Tensor idx = (at::remainder(cy, static_cast<double>(ny)) * static_cast<double>(nx) + at::remainder(cx, static_cast<double>(nx)))
-                         .to(at::kLong).reshape({R * R});
+    at::Tensor idx = (at::remainder(cy, static_cast<double>(ny)) * static_cast<double>(nx) +
+                      at::remainder(cx, static_cast<double>(nx)))
+                         .to(at::kLong)
+                         .reshape({R * R});
     return vals.index_select(1, idx);
   };
   at::Tensor top = ops::mix(at_cell(x0, y0), at_cell(x0 + 1, y0), tx);
@@ -69,12 +73,14 @@ NodeType make_anisotropic() {
   NodeType t;
   t.name = "anisotropic_noise";
   t.category = "generator";
-  t.doc = "Streaks: a random grey per cell of an X_Amount x Y_Amount grid, interpolated smoothly along the rows and "
-          "with adjustable smoothness across them. Approximation: matgraph's interpolation, not Substance's exact one.";
+  t.doc =
+      "Streaks: a random grey per cell of an X_Amount x Y_Amount grid, interpolated smoothly along the rows and "
+      "with adjustable smoothness across them. Approximation: matgraph's interpolation, not Substance's exact one.";
   t.outputs = {def::output(OutputKindRule::Gray, "The noise in [0,1].")};
   t.params = {def::integer("X_Amount", 2, 1, 1024, "Random values along each row."),
               def::integer("Y_Amount", 16, 1, 1024, "Rows across the tile."),
-              def::boolean("Y_By_Resolution", false, "One row per pixel (Y_Amount ignored): resolution dependent, as in Substance."),
+              def::boolean("Y_By_Resolution", false,
+                           "One row per pixel (Y_Amount ignored): resolution dependent, as in Substance."),
               def::boolean("y_amount_by_resolution", false, "The older name of Y_By_Resolution (either turns it on)."),
               def::real("Smoothness", 1.0, 0.0, 1.0, "0: hard steps between rows; 1: smooth transitions."),
               def::boolean("rotate", false, "Turn the streaks a quarter turn (vertical)."),
@@ -125,12 +131,14 @@ NodeType make_streak_preset(const char* name, const char* doc, bool vertical) {
 
 NodeType make_directionnal_noise() {
   return make_streak_preset("directionnal_noise",
-                            "Horizontal streaks: random values on a grid of long cells, interpolated smoothly. Approximation: Substance's pattern is matched in character only.",
+                            "Horizontal streaks: random values on a grid of long cells, interpolated smoothly. "
+                            "Approximation: Substance's pattern is matched in character only.",
                             false);
 }
 NodeType make_vertical_noise() {
   return make_streak_preset("vertical_noise",
-                            "Vertical streaks: random values on a grid of tall cells, interpolated smoothly. Approximation: Substance's pattern is matched in character only.",
+                            "Vertical streaks: random values on a grid of tall cells, interpolated smoothly. "
+                            "Approximation: Substance's pattern is matched in character only.",
                             true);
 }
 
@@ -138,8 +146,9 @@ NodeType make_directional_noise_4() {
   NodeType t;
   t.name = "directional_noise_4";
   t.category = "generator";
-  t.doc = "Streaks along a chosen direction: gradient noise smeared along `angle`. Approximation: Substance's pattern "
-          "is matched in character only.";
+  t.doc =
+      "Streaks along a chosen direction: gradient noise smeared along `angle`. Approximation: Substance's pattern "
+      "is matched in character only.";
   t.outputs = {def::output(OutputKindRule::Gray, "The noise in [0,1], mean 0.5.")};
   t.params = {def::integer("scale", 8, 1, 64, "Noise cells across the tile: higher is finer."),
               def::real("angle", 0.0, -1.0, 1.0, "Direction of the streaks in turns (0.25: vertical)."),
@@ -157,12 +166,12 @@ NodeType make_directional_noise_4() {
 struct DirtPreset {
   const char* name;
   const char* doc;
-  std::int64_t cells;   // coarsest noise cells (times scale)
+  std::int64_t cells;  // coarsest noise cells (times scale)
   int octaves;
-  double threshold;     // in standard deviations: only the peaks above it show
-  double gain;          // steepness of the patches' edges
-  double smear;         // horizontal smear length (UV), 0 for none
-  double speck_cells;   // > 0: multiply by a second, finer noise (dust specks)
+  double threshold;    // in standard deviations: only the peaks above it show
+  double gain;         // steepness of the patches' edges
+  double smear;        // horizontal smear length (UV), 0 for none
+  double speck_cells;  // > 0: multiply by a second, finer noise (dust specks)
 };
 
 NodeType make_dirt(const DirtPreset& p) {
@@ -172,7 +181,8 @@ NodeType make_dirt(const DirtPreset& p) {
   t.doc = p.doc;
   t.outputs = {def::output(OutputKindRule::Gray, "White dirt on black, in [0,1].")};
   t.params = {def::integer("scale", 1, 1, 64, "Multiplies the number of features across the tile."),
-              def::real("Disorder", 0.0, 0.0, 100.0, "Moves the pattern continuously (percent of a full random turn of the noise gradients)."),
+              def::real("Disorder", 0.0, 0.0, 100.0,
+                        "Moves the pattern continuously (percent of a full random turn of the noise gradients)."),
               def::real("disorder", 0.0, 0.0, 1.0, "The same as Disorder, in 0-1 units (the two add up)."),
               def::randomseed()};
   t.uses_seed = true;
@@ -190,7 +200,8 @@ NodeType make_dirt(const DirtPreset& p) {
     at::Tensor out = at::clamp((s - d.threshold) * d.gain, 0.0, 1.0);
     if (d.speck_cells > 0) {
       at::Tensor zero = at::zeros({1, 1}, o);
-      at::Tensor sp = standardise(fractal(c.res, c.seed() + 31, static_cast<std::int64_t>(d.speck_cells) * c.i("scale"), 1, 0.5, zero, o));
+      at::Tensor sp = standardise(
+          fractal(c.res, c.seed() + 31, static_cast<std::int64_t>(d.speck_cells) * c.i("scale"), 1, 0.5, zero, o));
       out = out * at::clamp(sp * 0.5 + 0.5, 0.0, 1.0);
     }
     c.outputs = {out};
@@ -198,7 +209,8 @@ NodeType make_dirt(const DirtPreset& p) {
   return t;
 }
 
-const char* kDirtApprox = " Approximation: a thresholded fractal noise matched in character only, not Substance's pattern.";
+const char* kDirtApprox =
+    " Approximation: a thresholded fractal noise matched in character only, not Substance's pattern.";
 
 NodeType make_dirt_1() {
   static const std::string doc = std::string("Dirt: scattered soft white patches on black.") + kDirtApprox;
@@ -213,7 +225,8 @@ NodeType make_dirt_3() {
   return make_dirt({"dirt_3", doc.c_str(), 8, 2, 1.4, 3.0, 0.0, 16});
 }
 NodeType make_dirt_4() {
-  static const std::string doc = std::string("Dirt 4 (horizontal scratches): white streaks smeared along u on black.") + kDirtApprox;
+  static const std::string doc =
+      std::string("Dirt 4 (horizontal scratches): white streaks smeared along u on black.") + kDirtApprox;
   return make_dirt({"dirt_4", doc.c_str(), 8, 2, 1.0, 2.0, 0.3, 0});
 }
 NodeType make_dirt_5() {
@@ -232,9 +245,11 @@ std::pair<at::Tensor, at::Tensor> facets(NodeContext& c, std::int64_t S, const a
   const std::int64_t R = c.res, B = c.batch;
   const auto o = c.options();
   const double fs = static_cast<double>(S);
-  at::Tensor jx = ops::uniform_tensor(c.seed(), {1, S * S}, o) - 0.5, jy = ops::uniform_tensor(c.seed() + 1, {1, S * S}, o) - 0.5;
+  at::Tensor jx = ops::uniform_tensor(c.seed(), {1, S * S}, o) - 0.5,
+             jy = ops::uniform_tensor(c.seed() + 1, {1, S * S}, o) - 0.5;
   at::Tensor base = ops::uniform_tensor(c.seed() + 2, {1, S * S}, o) * 0.6 + 0.2;
-  at::Tensor gx = (ops::uniform_tensor(c.seed() + 3, {1, S * S}, o) - 0.5) * 0.8, gy = (ops::uniform_tensor(c.seed() + 4, {1, S * S}, o) - 0.5) * 0.8;
+  at::Tensor gx = (ops::uniform_tensor(c.seed() + 3, {1, S * S}, o) - 0.5) * 0.8,
+             gy = (ops::uniform_tensor(c.seed() + 4, {1, S * S}, o) - 0.5) * 0.8;
   auto [u, v] = ops::uv_grid(R, o);
   at::Tensor x = (u * fs).reshape({1, R * R}), y = (v * fs).reshape({1, R * R});
   at::Tensor cx = at::floor(x), cy = at::floor(y);
@@ -273,12 +288,16 @@ NodeType make_crystal(const char* name, const char* doc, bool edged) {
 }
 
 NodeType make_crystal_1() {
-  return make_crystal("crystal_1", "Crystal: flat-shaded facets, a random tilted grey plane per Worley cell. Approximation: "
-                                   "a Worley look-alike, not Substance's exact pattern.", false);
+  return make_crystal("crystal_1",
+                      "Crystal: flat-shaded facets, a random tilted grey plane per Worley cell. Approximation: "
+                      "a Worley look-alike, not Substance's exact pattern.",
+                      false);
 }
 NodeType make_crystal_2() {
-  return make_crystal("crystal_2", "Crystal 2: facets like crystal_1 with dark grooves along the cell borders. Approximation: "
-                                   "a Worley look-alike, not Substance's exact pattern.", true);
+  return make_crystal("crystal_2",
+                      "Crystal 2: facets like crystal_1 with dark grooves along the cell borders. Approximation: "
+                      "a Worley look-alike, not Substance's exact pattern.",
+                      true);
 }
 
 // --- gaussian_spots_1/2 --------------------------------------------------------------------------
@@ -295,7 +314,8 @@ NodeType make_gauss_spots(const char* name, const char* doc, std::int64_t cells,
     const std::int64_t R = c.res, S = cells;
     const auto o = c.options();
     const double fs = static_cast<double>(S);
-    at::Tensor jx = ops::uniform_tensor(c.seed(), {1, S * S}, o) - 0.5, jy = ops::uniform_tensor(c.seed() + 1, {1, S * S}, o) - 0.5;
+    at::Tensor jx = ops::uniform_tensor(c.seed(), {1, S * S}, o) - 0.5,
+               jy = ops::uniform_tensor(c.seed() + 1, {1, S * S}, o) - 0.5;
     at::Tensor sg = ops::uniform_tensor(c.seed() + 2, {1, S * S}, o) * (sigma_hi - sigma_lo) + sigma_lo;
     at::Tensor amp = ops::uniform_tensor(c.seed() + 3, {1, S * S}, o) * 0.6 + 0.4;
     auto [u, v] = ops::uv_grid(R, o);
@@ -316,12 +336,16 @@ NodeType make_gauss_spots(const char* name, const char* doc, std::int64_t cells,
 }
 
 NodeType make_gaussian_spots_1() {
-  return make_gauss_spots("gaussian_spots_1", "A few large soft Gaussian spots at random places. Approximation: matgraph's own "
-                                              "random layout, not Substance's.", 4, 0.12, 0.3);
+  return make_gauss_spots("gaussian_spots_1",
+                          "A few large soft Gaussian spots at random places. Approximation: matgraph's own "
+                          "random layout, not Substance's.",
+                          4, 0.12, 0.3);
 }
 NodeType make_gaussian_spots_2() {
-  return make_gauss_spots("gaussian_spots_2", "Many small soft Gaussian spots at random places. Approximation: matgraph's own "
-                                              "random layout, not Substance's.", 12, 0.1, 0.25);
+  return make_gauss_spots("gaussian_spots_2",
+                          "Many small soft Gaussian spots at random places. Approximation: matgraph's own "
+                          "random layout, not Substance's.",
+                          12, 0.1, 0.25);
 }
 
 // --- checker_1, stripes --------------------------------------------------------------------------
@@ -357,11 +381,13 @@ NodeType make_stripes() {
   NodeType t;
   t.name = "stripes";
   t.category = "generator";
-  t.doc = "Parallel white stripes, `Stripes` per tile, slanted by `Shift` periods across the tile, with width and soft "
-          "edges. Approximation: Substance's Align and Filtering options are simplified.";
+  t.doc =
+      "Parallel white stripes, `Stripes` per tile, slanted by `Shift` periods across the tile, with width and soft "
+      "edges. Approximation: Substance's Align and Filtering options are simplified.";
   t.outputs = {def::output(OutputKindRule::Gray, "The stripes in [0,1].")};
   t.params = {def::integer("Stripes", 10, 1, 256, "Stripes across the tile."),
-              def::integer("Shift", 0, -256, 256, "Slant: each stripe moves this many periods from the top to the bottom of the tile."),
+              def::integer("Shift", 0, -256, 256,
+                           "Slant: each stripe moves this many periods from the top to the bottom of the tile."),
               def::real("Width", 0.5, 0.0, 1.0, "Width of a stripe relative to its period."),
               def::real("Softness", 0.0, 0.0, 1.0, "Blur of the stripe edges relative to the stripe width."),
               def::choice("Align", {"center", "edge"}, 0, "Stripes centred on the period, or starting at its edge."),
@@ -402,16 +428,22 @@ NodeType make_streak_node(const char* name, const char* doc, std::int64_t cells,
 }
 
 NodeType make_herb_1() {
-  return make_streak_node("herb_1", "Herb: thin bright vertical blades on dark, smeared noise thresholded. Approximation: "
-                                    "matched in character only, not Substance's pattern.", 16, 90.0, 0.15, 3.0, 0.45);
+  return make_streak_node("herb_1",
+                          "Herb: thin bright vertical blades on dark, smeared noise thresholded. Approximation: "
+                          "matched in character only, not Substance's pattern.",
+                          16, 90.0, 0.15, 3.0, 0.45);
 }
 NodeType make_wood_fibers_1() {
-  return make_streak_node("wood_fibers_1", "Wood fibers: long horizontal fibres, noise smeared along u. Approximation: "
-                                           "matched in character only, not Substance's pattern.", 16, 0.0, 0.6, 2.5, 0.0);
+  return make_streak_node("wood_fibers_1",
+                          "Wood fibers: long horizontal fibres, noise smeared along u. Approximation: "
+                          "matched in character only, not Substance's pattern.",
+                          16, 0.0, 0.6, 2.5, 0.0);
 }
 NodeType make_wood_fibers_2() {
-  return make_streak_node("wood_fibers_2", "Wood noise: soft horizontal grain, coarser noise smeared along u. Approximation: "
-                                           "matched in character only, not Substance's pattern.", 8, 0.0, 0.35, 2.0, 0.0);
+  return make_streak_node("wood_fibers_2",
+                          "Wood noise: soft horizontal grain, coarser noise smeared along u. Approximation: "
+                          "matched in character only, not Substance's pattern.",
+                          8, 0.0, 0.35, 2.0, 0.0);
 }
 
 }  // namespace

@@ -148,7 +148,8 @@ void sdt_line_wrap(const std::vector<double>& f, std::vector<double>& out, std::
     double s = 0.0;
     while (true) {
       const std::int64_t r = v[static_cast<std::size_t>(k)];
-      s = ((fq + static_cast<double>(q * q)) - (val(r) + static_cast<double>(r * r))) / (2.0 * static_cast<double>(q - r));
+      s = ((fq + static_cast<double>(q * q)) - (val(r) + static_cast<double>(r * r))) /
+          (2.0 * static_cast<double>(q - r));
       if (s <= z[static_cast<std::size_t>(k)] && k > 0) {
         --k;
       } else {
@@ -221,7 +222,8 @@ DistanceField distance_transform_wrap(const at::Tensor& mask) {
   return {dist, nearest};
 }
 
-Worley worley(std::int64_t res, std::int64_t cells, std::int64_t seed, const at::Tensor& jitter, const at::TensorOptions& o) {
+Worley worley(std::int64_t res, std::int64_t cells, std::int64_t seed, const at::Tensor& jitter,
+              const at::TensorOptions& o) {
   const std::int64_t S = cells, R = res, B = jitter.size(0);
   at::Tensor jx = uniform_tensor(seed, {1, S * S}, o) - 0.5;
   at::Tensor jy = uniform_tensor(seed + 1, {1, S * S}, o) - 0.5;

@@ -37,7 +37,9 @@ inline at::Tensor mix(const at::Tensor& a, const at::Tensor& b, const at::Tensor
 
 /// Soft threshold for per-tile random choices: 0 where the random value r is above amount, 1 below,
 /// with a short linear ramp so that amount stays differentiable (0 picks nothing, 1 everything).
-inline at::Tensor soft_pick(const at::Tensor& amount, const at::Tensor& r) { return at::clamp((amount * 1.1 - r) * 10.0, 0.0, 1.0); }
+inline at::Tensor soft_pick(const at::Tensor& amount, const at::Tensor& r) {
+  return at::clamp((amount * 1.1 - r) * 10.0, 0.0, 1.0);
+}
 
 /// A (B, 4) colour parameter as (B, C, 1, 1) for an image of C channels (grayscale uses the first).
 inline at::Tensor per_channel(const NodeContext& c, const std::string& name, std::int64_t channels) {
@@ -83,6 +85,7 @@ DistanceField distance_transform_wrap(const at::Tensor& mask);
 struct Worley {
   at::Tensor f1, f2, cell_value;
 };
-Worley worley(std::int64_t res, std::int64_t cells, std::int64_t seed, const at::Tensor& jitter, const at::TensorOptions& o);
+Worley worley(std::int64_t res, std::int64_t cells, std::int64_t seed, const at::Tensor& jitter,
+              const at::TensorOptions& o);
 
 }  // namespace matgraph::ops

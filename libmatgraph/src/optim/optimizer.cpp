@@ -32,7 +32,8 @@ at::Tensor prepare_target(const at::Tensor& image, int resolution) {
   if (x.size(0) == 1) x = x.expand({3, x.size(1), x.size(2)});
   else if (x.size(0) == 4) x = x.narrow(0, 0, 3);
   else if (x.size(0) != 3) throw EvalError(fmt::format("target: expected 1, 3 or 4 channels, got {}", x.size(0)));
-  if (x.size(1) < 16 || x.size(2) < 16) throw EvalError(fmt::format("target: {} x {} pixels is too small (16 at least)", x.size(2), x.size(1)));
+  if (x.size(1) < 16 || x.size(2) < 16)
+    throw EvalError(fmt::format("target: {} x {} pixels is too small (16 at least)", x.size(2), x.size(1)));
   x = x.to(at::kFloat);
   if (!at::isfinite(x).all().item<bool>()) throw EvalError("target: the image has NaN or infinite values");
   x = x.clamp(0.0, 1.0);
@@ -72,8 +73,14 @@ void check(const OptimizeOptions& o) {
 class Fit {
  public:
   Fit(const Graph& graph, const at::Tensor& target_image, const OptimizeOptions& o, const Registry& reg)
-      : graph_(graph), o_(o), reg_(reg), ev_(graph, reg), target_(prepare_target(target_image, o.resolution)),
-        loss_(make_loss(o.loss, loss_options(o))), lt_(loss_->against(target_)), space_(graph, o.frozen, reg),
+      : graph_(graph),
+        o_(o),
+        reg_(reg),
+        ev_(graph, reg),
+        target_(prepare_target(target_image, o.resolution)),
+        loss_(make_loss(o.loss, loss_options(o))),
+        lt_(loss_->against(target_)),
+        space_(graph, o.frozen, reg),
         adam_(space_.leaves(), {0.9, 0.999, 1e-8, /*finite_grads=*/true}),
         rng_(static_cast<std::uint64_t>(o.seed) * 6364136223846793005ULL + 1442695040888963407ULL) {
     eo_.resolution = o.resolution;
@@ -133,7 +140,8 @@ class Fit {
       const double lc = l[0].item<double>(), lb = l[li].item<double>();
       if (li > 0 && std::isfinite(lb) && lb < lc * (1.0 - 1e-3)) {
         discrete_.values[sp.key] = at::tensor(std::vector<std::int64_t>{cand[li]}, at::kLong).view({1, 1});
-        res_.search_log.push_back(fmt::format("round {}: {}: {} -> {} (loss {:.5g} -> {:.5g})", round, sp.key, cur, cand[li], lc, lb));
+        res_.search_log.push_back(
+            fmt::format("round {}: {}: {} -> {} (loss {:.5g} -> {:.5g})", round, sp.key, cur, cand[li], lc, lb));
         if (lb < best_.loss) remember_best(lb);
       }
     }
@@ -145,7 +153,8 @@ class Fit {
     double ema = std::numeric_limits<double>::quiet_NaN(), best_ema = std::numeric_limits<double>::infinity();
     int last_improve = step_;
     for (; step_ < phase_end; ++step_) {
-      const double lr = lr_factor_ * o_.learning_rate * (0.1 + 0.45 * (1.0 + std::cos(M_PI * step_ / std::max(1, o_.steps))));
+      const double lr =
+          lr_factor_ * o_.learning_rate * (0.1 + 0.45 * (1.0 + std::cos(M_PI * step_ / std::max(1, o_.steps))));
       const double lv = gradient_step(lr);
       ema = std::isnan(ema) ? lv : 0.9 * ema + 0.1 * lv;
       if (ema < best_ema * (1.0 - o_.min_improvement)) {
@@ -209,7 +218,8 @@ class Fit {
     apply_parameters(res_.graph, space_.values(), 0, reg_);
     apply_parameters(res_.graph, best_.discrete, 0, reg_);
     res_.seconds = elapsed();
-    logger()->debug("optimize: {} steps, loss {:.5g} -> {:.5g} in {:.1f} s", res_.steps, res_.initial_loss, res_.best_loss, res_.seconds);
+    logger()->debug("optimize: {} steps, loss {:.5g} -> {:.5g} in {:.1f} s", res_.steps, res_.initial_loss,
+                    res_.best_loss, res_.seconds);
     return std::move(res_);
   }
 
@@ -239,7 +249,8 @@ class Fit {
 
 }  // namespace
 
-OptimizeResult optimize(const Graph& graph, const at::Tensor& target_image, const OptimizeOptions& o, const Registry& reg) {
+OptimizeResult optimize(const Graph& graph, const at::Tensor& target_image, const OptimizeOptions& o,
+                        const Registry& reg) {
   check(o);
   ensure_runtime();
   return Fit(graph, target_image, o, reg).run();

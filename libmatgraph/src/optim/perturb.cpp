@@ -10,7 +10,8 @@ namespace matgraph {
 
 Graph perturb_parameters(const Graph& graph, double amount, std::int64_t seed, const std::vector<std::string>& frozen,
                          const Registry& reg) {
-  if (!(amount >= 0.0 && amount <= 1.0)) throw EvalError(fmt::format("perturb: amount must be in [0, 1], got {}", amount));
+  if (!(amount >= 0.0 && amount <= 1.0))
+    throw EvalError(fmt::format("perturb: amount must be in [0, 1], got {}", amount));
   optim_detail::ParamSpace space(graph, frozen, reg);
   at::Generator gen = at::make_generator<at::CPUGeneratorImpl>(static_cast<std::uint64_t>(seed) + 977);
   {
@@ -31,7 +32,8 @@ double parameter_distance(const Graph& a, const Graph& b, const Registry& reg) {
   if (a.nodes().size() != b.nodes().size()) throw EvalError("parameter_distance: the graphs have different nodes");
   for (std::size_t i = 0; i < a.nodes().size(); ++i)
     if (a.nodes()[i].id != b.nodes()[i].id || a.nodes()[i].type != b.nodes()[i].type)
-      throw EvalError(fmt::format("parameter_distance: node {} differs ('{}' vs '{}')", i, a.nodes()[i].id, b.nodes()[i].id));
+      throw EvalError(
+          fmt::format("parameter_distance: node {} differs ('{}' vs '{}')", i, a.nodes()[i].id, b.nodes()[i].id));
   const ParameterSet pb = parameters_of(b, true, false, reg);
   double sum = 0.0;
   std::int64_t count = 0;

@@ -21,7 +21,8 @@ bool count_like(const std::string& name) {
 
 }  // namespace
 
-std::vector<SearchParam> search_parameters(const Graph& g, const std::vector<std::string>& requested, const Registry& reg) {
+std::vector<SearchParam> search_parameters(const Graph& g, const std::vector<std::string>& requested,
+                                           const Registry& reg) {
   std::vector<SearchParam> out;
   if (!requested.empty()) {
     for (const auto& key : requested) {
@@ -52,7 +53,7 @@ std::vector<std::int64_t> candidates(const SearchParam& p, std::int64_t current,
     if (static_cast<int>(out.size()) >= n) return;
     const auto x = static_cast<std::int64_t>(std::llround(v));
     const double lo = d.type == ParamType::Enum ? 0.0 : d.type == ParamType::Bool ? 0.0 : d.min;
-    const double hi = d.type == ParamType::Enum ? static_cast<double>(d.choices.size()) - 1
+    const double hi = d.type == ParamType::Enum   ? static_cast<double>(d.choices.size()) - 1
                       : d.type == ParamType::Bool ? 1.0
                                                   : d.max;
     if (x == current || x < lo || x > hi) return;

@@ -23,9 +23,9 @@ struct SlotInfo {
 
 struct EdgeState {
   std::vector<SlotInfo> info;
-  std::vector<int> source;                    // per input slot: the output slot feeding it, or -1
-  std::vector<std::vector<int>> inputs_of;    // per node: its input slot indices
-  std::vector<char> follows;                  // per node: has a FollowInputs output
+  std::vector<int> source;                  // per input slot: the output slot feeding it, or -1
+  std::vector<std::vector<int>> inputs_of;  // per node: its input slot indices
+  std::vector<char> follows;                // per node: has a FollowInputs output
   std::vector<std::bitset<kMaxNodes>> anc, desc;
   int last_in = 1, pending = -1, edges = 0;
   bool done = false;
@@ -56,12 +56,13 @@ struct EdgeState {
   }
   bool needs_gray(int in, const std::vector<char>& must_gray) const {
     const SlotInfo& s = info[static_cast<std::size_t>(in)];
-    return s.accept == SlotAccept::Gray ||
-           (s.accept == SlotAccept::Any && follows[static_cast<std::size_t>(s.node)] && must_gray[static_cast<std::size_t>(s.node)]);
+    return s.accept == SlotAccept::Gray || (s.accept == SlotAccept::Any && follows[static_cast<std::size_t>(s.node)] &&
+                                            must_gray[static_cast<std::size_t>(s.node)]);
   }
   void connect(int in, int out) {
     source[static_cast<std::size_t>(in)] = out;
-    const auto u = static_cast<std::size_t>(info[static_cast<std::size_t>(out)].node), v = static_cast<std::size_t>(info[static_cast<std::size_t>(in)].node);
+    const auto u = static_cast<std::size_t>(info[static_cast<std::size_t>(out)].node),
+               v = static_cast<std::size_t>(info[static_cast<std::size_t>(in)].node);
     std::bitset<kMaxNodes> up = anc[u], down = desc[v];
     up.set(u);
     down.set(v);
@@ -150,7 +151,8 @@ std::vector<char> allowed_pointers(const EdgeState& s, const Draft& d, bool inpu
 
 // Chooses edge token t + 1 of a draft (from its prefix, else by nucleus sampling over `logits`,
 // a row of S floats) and applies it; a draft without a valid choice fails.
-void choose_pointer(Draft& d, EdgeState& s, int t, const float* logits, std::int64_t S, int max_edges, const SampleOptions& o) {
+void choose_pointer(Draft& d, EdgeState& s, int t, const float* logits, std::int64_t S, int max_edges,
+                    const SampleOptions& o) {
   const bool input_side = (t + 1) % 2 == 1;
   const std::vector<char> allowed = allowed_pointers(s, d, input_side, S, max_edges);
   const std::size_t pos = d.edges.size() - 1;  // prefix index of the pointer being chosen
@@ -212,10 +214,12 @@ void sample_edges(const Model& m, const at::Tensor& cond, Batch& b, const Sample
     if (!any) break;
     at::Tensor logits = guided(m.step_edges(st, in), guide ? m.step_edges(su, in) : at::Tensor(), o.guidance);
     for (std::size_t k = 0; k < b.size(); ++k)
-      if (!states[k].done) choose_pointer(*b[k], states[k], t, logits[static_cast<std::int64_t>(k)].data_ptr<float>(), S, c.max_edges, o);
+      if (!states[k].done)
+        choose_pointer(*b[k], states[k], t, logits[static_cast<std::int64_t>(k)].data_ptr<float>(), S, c.max_edges, o);
   }
   for (Draft* d : b)
-    if (!d->failed && (d->edges.size() < 2 || d->edges.back() != 1)) d->fail("edge sequence did not end within the edge budget");
+    if (!d->failed && (d->edges.size() < 2 || d->edges.back() != 1))
+      d->fail("edge sequence did not end within the edge budget");
 }
 
 }  // namespace matgraph::sampling_detail

@@ -26,11 +26,13 @@ GenerateResult generate(const Model& m, const at::Tensor& image, const GenerateO
   if (o.resolution < 16 || o.rank_resolution < 16) throw Error("generate: resolutions must be at least 16");
   const auto encoder = make_encoder(m.encoder());
   if (encoder->dim() != m.condition_dim())
-    throw ModelError(fmt::format("generate: encoder '{}' gives {} numbers, the model reads {}", m.encoder(), encoder->dim(), m.condition_dim()));
+    throw ModelError(fmt::format("generate: encoder '{}' gives {} numbers, the model reads {}", m.encoder(),
+                                 encoder->dim(), m.condition_dim()));
   at::Tensor prompt;
   if (image.defined()) {
     if (image.dim() != 3 || (image.size(0) != 3 && image.size(0) != 4) || image.size(1) < 16 || image.size(2) < 16)
-      throw EvalError(fmt::format("generate: the prompt must be a 3 x H x W image of at least 16 px, got {}", fmt::join(image.sizes(), "x")));
+      throw EvalError(fmt::format("generate: the prompt must be a 3 x H x W image of at least 16 px, got {}",
+                                  fmt::join(image.sizes(), "x")));
     prompt = encoder->encode(image.to(at::kFloat).narrow(0, 0, 3).unsqueeze(0));  // 1 x dim
   }
   const auto [wanted, attempts] = generate_budget(o, prompt.defined());
@@ -72,7 +74,8 @@ GenerateResult generate(const Model& m, const at::Tensor& image, const GenerateO
   }
   res.candidates = static_cast<int>(pool.size());
   if (prompt.defined())
-    std::stable_sort(pool.begin(), pool.end(), [](const GeneratedMaterial& a, const GeneratedMaterial& b) { return a.distance < b.distance; });
+    std::stable_sort(pool.begin(), pool.end(),
+                     [](const GeneratedMaterial& a, const GeneratedMaterial& b) { return a.distance < b.distance; });
   if (static_cast<int>(pool.size()) > o.count) pool.resize(static_cast<std::size_t>(o.count));
   const auto t0 = Clock::now();
   for (GeneratedMaterial& g : pool) {

@@ -12,7 +12,8 @@ namespace matgraph::sampling_detail {
 /// Samples one index from `logits` (n floats) among those with allowed[i] != 0: temperature,
 /// softmax over the allowed ones, keep the most likely up to probability top_p (at least one),
 /// draw. Returns -1 when nothing is allowed.
-int nucleus(const float* logits, const std::vector<char>& allowed, double top_p, double temperature, std::mt19937_64& rng);
+int nucleus(const float* logits, const std::vector<char>& allowed, double top_p, double temperature,
+            std::mt19937_64& rng);
 
 /// Classifier-free guidance: lu + w (lc - lu), -inf where either is not finite; lc when lu is
 /// undefined (no guidance). Contiguous.
@@ -24,10 +25,10 @@ struct Draft {
   const GraphPrefix* prefix = nullptr;
   bool failed = false;
   std::string error;
-  NodeSequence nodes;              // start ... stop
+  NodeSequence nodes;  // start ... stop
   std::vector<SlotEntry> slots;
-  std::vector<int> edges;          // start ... stop
-  std::vector<char> must_gray;     // per node (node-sequence index - 1): a colour switch forced off
+  std::vector<int> edges;       // start ... stop
+  std::vector<char> must_gray;  // per node (node-sequence index - 1): a colour switch forced off
   // After pruning: the final structure and parameters.
   GraphSequences final_seq;
   std::vector<char> final_must_gray;  // per final node

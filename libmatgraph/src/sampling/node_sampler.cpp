@@ -66,8 +66,8 @@ struct NodeBudget {
 // The type of node t at depth nd (from the prefix, else sampled from `logits`, a row of V floats)
 // within the node and slot budgets, each output type at most once, stop only at depth 0 after an
 // output; appends it to the draft.
-void choose_type(Draft& d, int t, int nd, const float* logits, const TypeTable& tt, const Vocabulary& v, const ModelConfig& c,
-                 const SampleOptions& o, NodeBudget& nb) {
+void choose_type(Draft& d, int t, int nd, const float* logits, const TypeTable& tt, const Vocabulary& v,
+                 const ModelConfig& c, const SampleOptions& o, NodeBudget& nb) {
   const int T = v.num_types(), V = v.node_vocab();
   const int cur = d.nodes.depths.back();
   std::vector<char> allowed(static_cast<std::size_t>(V), 0);
@@ -120,7 +120,8 @@ void sample_nodes(const Model& m, const at::Tensor& cond, Batch& b, const Sample
   DecodeState st = m.begin_nodes(cond, B, cap);
   const bool guide = cond.defined() && o.guidance != 1.0;
   DecodeState su = guide ? m.begin_nodes({}, B, cap) : DecodeState{};
-  std::vector<NodeBudget> budget(b.size(), NodeBudget{0, 0, std::vector<char>(static_cast<std::size_t>(v.num_types()), 0)});
+  std::vector<NodeBudget> budget(b.size(),
+                                 NodeBudget{0, 0, std::vector<char>(static_cast<std::size_t>(v.num_types()), 0)});
   for (Draft* d : b) {
     d->nodes.types = {v.node_start()};
     d->nodes.depths = {0};
@@ -142,7 +143,8 @@ void sample_nodes(const Model& m, const at::Tensor& cond, Batch& b, const Sample
     const auto D = dl.size(1);
     std::vector<int> next_depth(b.size(), 0);
     for (std::size_t k = 0; k < b.size(); ++k)
-      if (!budget[k].done) next_depth[k] = choose_depth(*b[k], t, dl[static_cast<std::int64_t>(k)].data_ptr<float>(), D, c, o);
+      if (!budget[k].done)
+        next_depth[k] = choose_depth(*b[k], t, dl[static_cast<std::int64_t>(k)].data_ptr<float>(), D, c, o);
     at::Tensor tl = guided(m.node_type_logits(h, next_depth), guide ? m.node_type_logits(hu, next_depth) : at::Tensor(),
                            o.guidance);
     for (std::size_t k = 0; k < b.size(); ++k) {
@@ -155,7 +157,8 @@ void sample_nodes(const Model& m, const at::Tensor& cond, Batch& b, const Sample
     }
   }
   for (Draft* d : b) {
-    if (!d->failed && d->nodes.types.back() != v.node_stop()) d->fail("node sequence did not end within the node budget");
+    if (!d->failed && d->nodes.types.back() != v.node_stop())
+      d->fail("node sequence did not end within the node budget");
     d->nodes.positions.clear();
     for (std::size_t p = 0; p < d->nodes.types.size(); ++p) d->nodes.positions.push_back(static_cast<int>(p));
   }

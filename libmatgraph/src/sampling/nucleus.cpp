@@ -1,6 +1,6 @@
 // Nucleus (top-p) sampling over the valid tokens.
-#include <algorithm>
 #include <ATen/ATen.h>
+#include <algorithm>
 
 #include <cmath>
 #include <limits>
@@ -10,7 +10,8 @@
 
 namespace matgraph::sampling_detail {
 
-int nucleus(const float* logits, const std::vector<char>& allowed, double top_p, double temperature, std::mt19937_64& rng) {
+int nucleus(const float* logits, const std::vector<char>& allowed, double top_p, double temperature,
+            std::mt19937_64& rng) {
   std::vector<int> idx;
   for (std::size_t i = 0; i < allowed.size(); ++i)
     if (allowed[i] && std::isfinite(logits[i])) idx.push_back(static_cast<int>(i));
@@ -34,7 +35,8 @@ int nucleus(const float* logits, const std::vector<char>& allowed, double top_p,
     sum += e;
   }
   // Descending probability; ties by index so the order is the same everywhere.
-  std::sort(p.begin(), p.end(), [](const auto& a, const auto& b) { return a.first != b.first ? a.first > b.first : a.second < b.second; });
+  std::sort(p.begin(), p.end(),
+            [](const auto& a, const auto& b) { return a.first != b.first ? a.first > b.first : a.second < b.second; });
   double cum = 0.0;
   std::size_t keep = 0;
   while (keep < p.size()) {
@@ -56,7 +58,8 @@ int nucleus(const float* logits, const std::vector<char>& allowed, double top_p,
 at::Tensor guided(const at::Tensor& lc, const at::Tensor& lu, double w) {
   if (!lu.defined()) return lc.contiguous();
   at::Tensor g = lu + (lc - lu) * w;
-  return at::where(at::isfinite(lc) & at::isfinite(lu), g, at::full({}, -std::numeric_limits<float>::infinity())).contiguous();
+  return at::where(at::isfinite(lc) & at::isfinite(lu), g, at::full({}, -std::numeric_limits<float>::infinity()))
+      .contiguous();
 }
 
 }  // namespace matgraph::sampling_detail

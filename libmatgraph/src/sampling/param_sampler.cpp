@@ -25,8 +25,10 @@ void prune(const Model& m, Draft& d) {
   for (std::size_t i = 1; i + 1 < d.edges.size(); i += 2) {
     const SlotEntry& in = d.slots[static_cast<std::size_t>(d.edges[i])];
     const SlotEntry& out = d.slots[static_cast<std::size_t>(d.edges[i + 1])];
-    g.connect(fmt::format("s{}", out.node), types[static_cast<std::size_t>(out.node)]->outputs[static_cast<std::size_t>(out.slot)].name,
-              fmt::format("s{}", in.node), types[static_cast<std::size_t>(in.node)]->inputs[static_cast<std::size_t>(in.slot)].name);
+    g.connect(fmt::format("s{}", out.node),
+              types[static_cast<std::size_t>(out.node)]->outputs[static_cast<std::size_t>(out.slot)].name,
+              fmt::format("s{}", in.node),
+              types[static_cast<std::size_t>(in.node)]->inputs[static_cast<std::size_t>(in.slot)].name);
     sources[static_cast<std::size_t>(in.node)].push_back(out.node);
   }
   std::vector<char> keep(n, 0);
@@ -70,8 +72,8 @@ namespace {
 struct Field {
   enum Kind { Separator, Fixed, Array } kind = Separator;
   int node = 0, key = 0, width = 1, min_records = 0, max_records = 0;
-  std::vector<int> limit;  // per element / column: largest allowed value token
-  std::vector<int> forced; // per element: a forced token, or -1
+  std::vector<int> limit;   // per element / column: largest allowed value token
+  std::vector<int> forced;  // per element: a forced token, or -1
 };
 
 struct Cursor {
@@ -109,7 +111,8 @@ Cursor layout(const Model& m, const Draft& d) {
         const Vocabulary::Range r = v.range(nt.name, p.name, el);
         f.limit.push_back(r.direct ? std::min(v.bins() - 1, static_cast<int>(r.max - r.min)) : v.bins() - 1);
         int forced = -1;
-        if (p.name == "colorswitch" && k < d.final_must_gray.size() && d.final_must_gray[k]) forced = v.quantize(0.0, r);
+        if (p.name == "colorswitch" && k < d.final_must_gray.size() && d.final_must_gray[k])
+          forced = v.quantize(0.0, r);
         f.forced.push_back(forced);
       }
       f.min_records = std::max(0, p.min_records);
@@ -191,14 +194,16 @@ void advance(Cursor& c, const Vocabulary& v, int token) {
 // The next parameter token of a draft: the prefix's, else the layout's forced token, else one
 // sampled from `logits` among the allowed values; appends it and advances the cursor (a draft
 // without a valid token fails).
-void choose_param(Draft& d, Cursor& cur, const Next& next, const at::Tensor& logits, const Vocabulary& v, const SampleOptions& o) {
+void choose_param(Draft& d, Cursor& cur, const Next& next, const at::Tensor& logits, const Vocabulary& v,
+                  const SampleOptions& o) {
   const std::size_t pos = d.param_tokens.size() - 1;
   int tok = next.forced;
   const bool use_prefix = d.prefix && d.removed == 0 && pos < d.prefix->params.size() && !d.prefix->edges.empty() &&
                           d.prefix->edges.back() == 1;
   if (use_prefix) {
     const int want = d.prefix->params[pos];
-    const bool ok = tok >= 0 ? want == tok : (want >= 0 && want < v.param_vocab() && next.allowed[static_cast<std::size_t>(want)]);
+    const bool ok =
+        tok >= 0 ? want == tok : (want >= 0 && want < v.param_vocab() && next.allowed[static_cast<std::size_t>(want)]);
     if (!ok) {
       d.fail(fmt::format("parameter prefix position {}: token {} breaks the layout of the graph", pos + 1, want));
       cur.done = true;
@@ -249,8 +254,9 @@ void sample_params(const Model& m, const at::Tensor& cond, Batch& b, const Sampl
   DecodeState st = m.begin_params(cond, static_cast<std::int64_t>(b.size()), g.nodes, g.node_mask, g.adjacency, cap);
   const double w = o.param_guidance < 0.0 ? o.guidance : o.param_guidance;
   const bool guide = cond.defined() && w != 1.0;
-  DecodeState su = guide ? m.begin_params({}, static_cast<std::int64_t>(b.size()), g.nodes, g.node_mask, g.adjacency, cap)
-                         : DecodeState{};
+  DecodeState su = guide
+                       ? m.begin_params({}, static_cast<std::int64_t>(b.size()), g.nodes, g.node_mask, g.adjacency, cap)
+                       : DecodeState{};
   std::vector<Next> next(b.size());
   for (int t = 0; t < cap; ++t) {
     bool any = false;
@@ -277,7 +283,8 @@ void sample_params(const Model& m, const at::Tensor& cond, Batch& b, const Sampl
   }
   for (std::size_t k = 0; k < b.size(); ++k) {
     Draft& d = *b[k];
-    if (!d.failed && d.param_tokens.back() != v.param_stop()) d.fail("parameter sequence did not end within its budget");
+    if (!d.failed && d.param_tokens.back() != v.param_stop())
+      d.fail("parameter sequence did not end within its budget");
   }
 }
 

@@ -26,9 +26,11 @@ void check_sample_options(const Model& m, const SampleOptions& o) {
   if (std::isnan(o.param_guidance) || o.param_guidance > 20.0)
     throw Error("sample: param_guidance must be at most 20 (negative: the same as guidance)");
   if (!o.prefixes.empty() && o.prefixes.size() != 1 && static_cast<int>(o.prefixes.size()) != o.count)
-    throw Error(fmt::format("sample: {} prefixes for {} samples (give one, or one per sample)", o.prefixes.size(), o.count));
+    throw Error(
+        fmt::format("sample: {} prefixes for {} samples (give one, or one per sample)", o.prefixes.size(), o.count));
   for (const GraphPrefix& p : o.prefixes)
-    if (p.node_types.size() != p.node_depths.size()) throw Error("sample: a prefix has node types and depths of different lengths");
+    if (p.node_types.size() != p.node_depths.size())
+      throw Error("sample: a prefix has node types and depths of different lengths");
 }
 
 // The condition as (1 or count, condition_dim) floats; undefined when none is given.
@@ -48,9 +50,12 @@ at::Tensor condition_rows(const Model& m, const at::Tensor& condition, const Sam
 std::vector<Draft> make_drafts(const SampleOptions& o) {
   std::vector<Draft> drafts(static_cast<std::size_t>(o.count));
   for (int i = 0; i < o.count; ++i) {
-    std::seed_seq seq{static_cast<std::uint32_t>(o.seed), static_cast<std::uint32_t>(o.seed >> 32), static_cast<std::uint32_t>(i), 0x6d67u};
+    std::seed_seq seq{static_cast<std::uint32_t>(o.seed), static_cast<std::uint32_t>(o.seed >> 32),
+                      static_cast<std::uint32_t>(i), 0x6d67u};
     drafts[static_cast<std::size_t>(i)].rng.seed(seq);
-    if (!o.prefixes.empty()) drafts[static_cast<std::size_t>(i)].prefix = &o.prefixes[o.prefixes.size() == 1 ? 0 : static_cast<std::size_t>(i)];
+    if (!o.prefixes.empty())
+      drafts[static_cast<std::size_t>(i)].prefix =
+          &o.prefixes[o.prefixes.size() == 1 ? 0 : static_cast<std::size_t>(i)];
   }
   return drafts;
 }
@@ -68,7 +73,9 @@ void decode_drafts(const Model& m, const at::Tensor& cond, const SampleOptions& 
     const auto [start, n] = ch;
     Batch b;
     for (int i = 0; i < n; ++i) b.push_back(&drafts[static_cast<std::size_t>(start + i)]);
-    at::Tensor c = !cond.defined() ? cond : cond.size(0) == 1 ? cond.expand({n, cond.size(1)}) : cond.narrow(0, start, n);
+    at::Tensor c = !cond.defined()     ? cond
+                   : cond.size(0) == 1 ? cond.expand({n, cond.size(1)})
+                                       : cond.narrow(0, start, n);
     using Clock = std::chrono::steady_clock;
     auto secs = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
     const auto t0 = Clock::now();

@@ -2,8 +2,8 @@
 // its connected inputs (identifier -> connRef) and constant funcDatas; `rootnode` is the result.
 // Every node is evaluated at most once (memoised, iterative depth-first), so hostile graphs cost
 // time linear in their size; errors are values, so an untaken `ifelse` branch may fail harmlessly.
-#include "core/hash.hpp"
 #include "sbs/function_graph.hpp"
+#include "core/hash.hpp"
 
 #include <fmt/format.h>
 
@@ -75,14 +75,17 @@ pugi::xml_node func_data(const PNode& n) {
 bool func_constant(const PNode& n, Value& out) {
   pugi::xml_node d = func_data(n);
   if (!d) return false;
-  return parse_constant_child(d.child("constantValue"), fmt::format("paramNode {} ({}) funcData", n.uid, n.function), out);
+  return parse_constant_child(d.child("constantValue"), fmt::format("paramNode {} ({}) funcData", n.uid, n.function),
+                              out);
 }
 
 template <class F>
 Value componentwise(const Value& a, const Value& b, F f, const std::string& fn) {
-  if (!numeric(a) || !numeric(b)) throw Fail{fmt::format("'{}' needs numbers, got {} and {}", fn, describe(a), describe(b))};
+  if (!numeric(a) || !numeric(b))
+    throw Fail{fmt::format("'{}' needs numbers, got {} and {}", fn, describe(a), describe(b))};
   int wa = a.width(), wb = b.width();
-  if (wa != wb && wa != 1 && wb != 1) throw Fail{fmt::format("'{}' of {} and {}: widths differ", fn, describe(a), describe(b))};
+  if (wa != wb && wa != 1 && wb != 1)
+    throw Fail{fmt::format("'{}' of {} and {}: widths differ", fn, describe(a), describe(b))};
   int w = std::max(wa, wb);
   Value out;
   out.kind = (a.kind == ValueKind::Float || b.kind == ValueKind::Float) ? ValueKind::Float : ValueKind::Int;
@@ -102,7 +105,8 @@ Value unary(const Value& a, F f, const std::string& fn, bool keep_int) {
 
 template <class F>
 Value compare(const Value& a, const Value& b, F f, const std::string& fn) {
-  Value c = componentwise(a, b, [&](double x, double y, bool) { return f(x, y) ? 1.0 : 0.0; }, fn);
+  Value c = componentwise(
+      a, b, [&](double x, double y, bool) { return f(x, y) ? 1.0 : 0.0; }, fn);
   bool all = std::all_of(c.v.begin(), c.v.end(), [](double x) { return x != 0.0; });
   return Value::boolean(all);
 }
@@ -113,21 +117,22 @@ bool truthy(const Value& v, const std::string& fn) {
 }
 
 const char* const kFunctions[] = {
-    "abs",        "add",         "and",          "cartesian",    "ceil",         "const_bool",   "const_float1",
-    "const_float2", "const_float3", "const_float4", "const_int1",   "const_int2",   "const_int3",   "const_int4",
-    "const_string", "cos",         "div",          "eq",           "exp",          "floor",        "get_bool",
-    "get_float1", "get_float2",  "get_float3",   "get_float4",   "get_integer1", "get_integer2", "get_integer3",
-    "get_integer4", "get_string",  "gt",           "gteq",         "ifelse",       "lerp",         "log",
-    "lt",         "lteq",        "max",          "min",          "mod",          "mul",          "neg",
-    "not",        "noteq",       "or",           "pow",          "rand",         "sin",          "sqrt",
-    "swizzle1",   "swizzle2",    "swizzle3",     "swizzle4",     "tan",          "tofloat",      "tofloat2",
-    "tofloat3",   "tofloat4",    "toint1",       "toint2",       "toint3",       "toint4",       "vector2",
-    "vector3",    "vector4",
+    "abs",          "add",          "and",          "cartesian",  "ceil",         "const_bool",   "const_float1",
+    "const_float2", "const_float3", "const_float4", "const_int1", "const_int2",   "const_int3",   "const_int4",
+    "const_string", "cos",          "div",          "eq",         "exp",          "floor",        "get_bool",
+    "get_float1",   "get_float2",   "get_float3",   "get_float4", "get_integer1", "get_integer2", "get_integer3",
+    "get_integer4", "get_string",   "gt",           "gteq",       "ifelse",       "lerp",         "log",
+    "lt",           "lteq",         "max",          "min",        "mod",          "mul",          "neg",
+    "not",          "noteq",        "or",           "pow",        "rand",         "sin",          "sqrt",
+    "swizzle1",     "swizzle2",     "swizzle3",     "swizzle4",   "tan",          "tofloat",      "tofloat2",
+    "tofloat3",     "tofloat4",     "toint1",       "toint2",     "toint3",       "toint4",       "vector2",
+    "vector3",      "vector4",
 };
 
 class Evaluator {
  public:
-  Evaluator(std::vector<PNode>& nodes, const FunctionContext& ctx, FunctionUse& use) : nodes_(nodes), ctx_(ctx), use_(use) {}
+  Evaluator(std::vector<PNode>& nodes, const FunctionContext& ctx, FunctionUse& use)
+      : nodes_(nodes), ctx_(ctx), use_(use) {}
 
   // The value of node i from the already computed entries of its inputs.
   Value compute(int i, const std::vector<Entry>& memo) {
@@ -190,21 +195,44 @@ class Evaluator {
     else if (f == "max") out = bin([](double a, double b, bool) { return std::max(a, b); });
     else if (f == "min") out = bin([](double a, double b, bool) { return std::min(a, b); });
     else if (f == "pow") out = bin([](double a, double b, bool) { return std::pow(a, b); });
-    else if (f == "abs") out = unary(in("a"), [](double x) { return std::fabs(x); }, f, true);
-    else if (f == "neg") out = unary(in("a"), [](double x) { return -x; }, f, true);
-    else if (f == "floor") out = unary(in("a"), [](double x) { return std::floor(x); }, f, false);
-    else if (f == "ceil") out = unary(in("a"), [](double x) { return std::ceil(x); }, f, false);
-    else if (f == "sqrt") out = unary(in("a"), [](double x) { return std::sqrt(x); }, f, false);
-    else if (f == "cos") out = unary(in("a"), [](double x) { return std::cos(x); }, f, false);
-    else if (f == "sin") out = unary(in("a"), [](double x) { return std::sin(x); }, f, false);
-    else if (f == "tan") out = unary(in("a"), [](double x) { return std::tan(x); }, f, false);
-    else if (f == "exp") out = unary(in("a"), [](double x) { return std::exp(x); }, f, false);
-    else if (f == "log") out = unary(in("a"), [](double x) { return std::log(x); }, f, false);
+    else if (f == "abs")
+      out = unary(
+          in("a"), [](double x) { return std::fabs(x); }, f, true);
+    else if (f == "neg")
+      out = unary(
+          in("a"), [](double x) { return -x; }, f, true);
+    else if (f == "floor")
+      out = unary(
+          in("a"), [](double x) { return std::floor(x); }, f, false);
+    else if (f == "ceil")
+      out = unary(
+          in("a"), [](double x) { return std::ceil(x); }, f, false);
+    else if (f == "sqrt")
+      out = unary(
+          in("a"), [](double x) { return std::sqrt(x); }, f, false);
+    else if (f == "cos")
+      out = unary(
+          in("a"), [](double x) { return std::cos(x); }, f, false);
+    else if (f == "sin")
+      out = unary(
+          in("a"), [](double x) { return std::sin(x); }, f, false);
+    else if (f == "tan")
+      out = unary(
+          in("a"), [](double x) { return std::tan(x); }, f, false);
+    else if (f == "exp")
+      out = unary(
+          in("a"), [](double x) { return std::exp(x); }, f, false);
+    else if (f == "log")
+      out = unary(
+          in("a"), [](double x) { return std::log(x); }, f, false);
     else if (f == "lerp") {
       const Value &a = in("a"), &b = in("b"), &x = in("x");
-      Value d = componentwise(b, a, [](double p, double q, bool) { return p - q; }, f);
-      Value s = componentwise(d, x, [](double p, double q, bool) { return p * q; }, f);
-      out = componentwise(a, s, [](double p, double q, bool) { return p + q; }, f);
+      Value d = componentwise(
+          b, a, [](double p, double q, bool) { return p - q; }, f);
+      Value s = componentwise(
+          d, x, [](double p, double q, bool) { return p * q; }, f);
+      out = componentwise(
+          a, s, [](double p, double q, bool) { return p + q; }, f);
       out.kind = ValueKind::Float;
     } else {
       return false;
@@ -216,12 +244,25 @@ class Evaluator {
   bool logic(const PNode& n, const std::vector<Entry>& memo, Value& out) const {
     const std::string& f = n.function;
     auto in = [&](const char* id) -> const Value& { return input(n, memo, id); };
-    if (f == "eq") out = compare(in("a"), in("b"), [](double a, double b) { return a == b; }, f);
-    else if (f == "noteq") out = Value::boolean(!compare(in("a"), in("b"), [](double a, double b) { return a == b; }, f).v[0]);
-    else if (f == "gt") out = compare(in("a"), in("b"), [](double a, double b) { return a > b; }, f);
-    else if (f == "gteq") out = compare(in("a"), in("b"), [](double a, double b) { return a >= b; }, f);
-    else if (f == "lt") out = compare(in("a"), in("b"), [](double a, double b) { return a < b; }, f);
-    else if (f == "lteq") out = compare(in("a"), in("b"), [](double a, double b) { return a <= b; }, f);
+    if (f == "eq")
+      out = compare(
+          in("a"), in("b"), [](double a, double b) { return a == b; }, f);
+    else if (f == "noteq")
+      out = Value::boolean(!compare(
+                                in("a"), in("b"), [](double a, double b) { return a == b; }, f)
+                                .v[0]);
+    else if (f == "gt")
+      out = compare(
+          in("a"), in("b"), [](double a, double b) { return a > b; }, f);
+    else if (f == "gteq")
+      out = compare(
+          in("a"), in("b"), [](double a, double b) { return a >= b; }, f);
+    else if (f == "lt")
+      out = compare(
+          in("a"), in("b"), [](double a, double b) { return a < b; }, f);
+    else if (f == "lteq")
+      out = compare(
+          in("a"), in("b"), [](double a, double b) { return a <= b; }, f);
     else if (f == "and") out = Value::boolean(truthy(in("a"), f) && truthy(in("b"), f));
     else if (f == "or") out = Value::boolean(truthy(in("a"), f) || truthy(in("b"), f));
     else if (f == "not") out = Value::boolean(!truthy(in("a"), f));
@@ -241,8 +282,7 @@ class Evaluator {
     else if ((w = suffix_width(f, "vector")) > 1) {
       const Value& a = in("componentsin");  // (first: its error is the one reported)
       out = vector_of(a, in("componentslast"), w, f);
-    }
-    else if ((w = suffix_width(f, "swizzle")) > 0) out = swizzle(n, in("vector"), w);
+    } else if ((w = suffix_width(f, "swizzle")) > 0) out = swizzle(n, in("vector"), w);
     else if (f == "cartesian") {
       const Value &rho = in("rho"), &theta = in("theta");
       if (!numeric(rho) || !numeric(theta)) throw Fail{"'cartesian' needs numbers"};
@@ -259,7 +299,8 @@ class Evaluator {
     out.kind = (a.kind == ValueKind::Float || b.kind == ValueKind::Float) ? ValueKind::Float : ValueKind::Int;
     out.v = a.v;
     out.v.insert(out.v.end(), b.v.begin(), b.v.end());
-    if (out.width() < w) throw Fail{fmt::format("'{}' of {} and {} gives {} components", f, describe(a), describe(b), out.width())};
+    if (out.width() < w)
+      throw Fail{fmt::format("'{}' of {} and {} gives {} components", f, describe(a), describe(b), out.width())};
     out.v.resize(w);
     return out;
   }
@@ -289,7 +330,8 @@ class Evaluator {
       scale = a.v[0];
     }
     use_.rand = true;
-    std::uint64_t h = core_detail::splitmix64(static_cast<std::uint64_t>(ctx_.seed) ^ core_detail::splitmix64(ctx_.salt ^ core_detail::fnv1a(n.uid)));
+    std::uint64_t h = core_detail::splitmix64(static_cast<std::uint64_t>(ctx_.seed) ^
+                                              core_detail::splitmix64(ctx_.salt ^ core_detail::fnv1a(n.uid)));
     double u = static_cast<double>(h >> 11) * (1.0 / 9007199254740992.0);  // [0, 1)
     return Value::floats({u * scale});
   }
@@ -324,7 +366,8 @@ class Evaluator {
       auto it = ctx_.inputs->find(id);
       if (it != ctx_.inputs->end()) found = &it->second;
     }
-    if (!found) throw Fail{fmt::format("the graph has no input parameter '{}'", id.size() > 40 ? id.substr(0, 40) + "..." : id)};
+    if (!found)
+      throw Fail{fmt::format("the graph has no input parameter '{}'", id.size() > 40 ? id.substr(0, 40) + "..." : id)};
     return fit(*found, kind, width, fmt::format("'{}' of '{}'", n.function, id));
   }
 

@@ -115,15 +115,18 @@ class Builder {
         continue;
       }
       if (go.usages.size() > 1)
-        notes_.push_back(fmt::format("{}: {} usages, only the first ('{}') is imported", what, go.usages.size(), go.usages[0]));
+        notes_.push_back(
+            fmt::format("{}: {} usages, only the first ('{}') is imported", what, go.usages.size(), go.usages[0]));
       std::string type = output_type_for_usage(go.usages[0]);
       if (!reg_.find(type)) {
-        notes_.push_back(fmt::format("{}: usage '{}' has no matgraph output node ({}); dropped", what, go.usages[0], type));
+        notes_.push_back(
+            fmt::format("{}: usage '{}' has no matgraph output node ({}); dropped", what, go.usages[0], type));
         continue;
       }
       auto [it, fresh] = taken.emplace(type, go.identifier);
       if (!fresh) {
-        notes_.push_back(fmt::format("{}: a second output of usage '{}' (the first is '{}'); dropped", what, go.usages[0], it->second));
+        notes_.push_back(fmt::format("{}: a second output of usage '{}' (the first is '{}'); dropped", what,
+                                     go.usages[0], it->second));
         continue;
       }
       if (n.inputs.empty()) {
@@ -203,21 +206,26 @@ class Builder {
     if (auto it = conversions_.find(key); it != conversions_.end()) return {it->second, 0};
     const NodeType* t = reg_.find("grayscaleconversion");
     if (!t) {
-      notes_.push_back(fmt::format("{}: colour into grayscale input '{}', and matgraph has no grayscaleconversion", consumer, slot));
+      notes_.push_back(
+          fmt::format("{}: colour into grayscale input '{}', and matgraph has no grayscaleconversion", consumer, slot));
       return s;
     }
     const OutNode& src = nodes_[s.node];
     std::optional<std::array<double, 2>> pos;
-    if (src.pos && nodes_[to].pos) pos = std::array<double, 2>{((*src.pos)[0] + (*nodes_[to].pos)[0]) / 2, ((*src.pos)[1] + (*nodes_[to].pos)[1]) / 2};
+    if (src.pos && nodes_[to].pos)
+      pos =
+          std::array<double, 2>{((*src.pos)[0] + (*nodes_[to].pos)[0]) / 2, ((*src.pos)[1] + (*nodes_[to].pos)[1]) / 2};
     std::string id = fmt::format("{}_{}_gray", src.id, safe_id_part(src.out_slots.at(s.slot)));
     int c = add(id, t->name, t, pos);
-    if (t->find_param("channelsweights")) nodes_[c].params["channelsweights"] = ParamValue::vec({0.299, 0.587, 0.114, 0.0});
+    if (t->find_param("channelsweights"))
+      nodes_[c].params["channelsweights"] = ParamValue::vec({0.299, 0.587, 0.114, 0.0});
     edges_.push_back({s.node, nodes_[s.node].out_slots.at(s.slot), c, t->inputs.at(0).name});
     resolve_kinds(c);
     conversions_[key] = c;
-    notes_.push_back(fmt::format("{}: colour image into grayscale input '{}': inserted grayscaleconversion '{}' "
-                                 "(weights 0.299, 0.587, 0.114, as Substance converts implicitly)",
-                                 consumer, slot, id));
+    notes_.push_back(
+        fmt::format("{}: colour image into grayscale input '{}': inserted grayscaleconversion '{}' "
+                    "(weights 0.299, 0.587, 0.114, as Substance converts implicitly)",
+                    consumer, slot, id));
     return {c, 0};
   }
 
@@ -257,8 +265,9 @@ class Builder {
           ++base_counts_[p.name];
           continue;
         }
-        missing_param(t.name + "." + p.name,
-                      fmt::format("{}: parameter '{}' dropped (matgraph's {} has no such parameter)", label, p.name, t.name));
+        missing_param(
+            t.name + "." + p.name,
+            fmt::format("{}: parameter '{}' dropped (matgraph's {} has no such parameter)", label, p.name, t.name));
         continue;
       }
       Value v = p.constant;
@@ -270,8 +279,8 @@ class Builder {
         ctx.salt = core_detail::fnv1a(n.uid + "/" + p.name);
         FunctionResult r = evaluate_function(p.dyn, ctx, use_);
         if (!r.ok) {
-          notes_.push_back(fmt::format("{}: parameter '{}': dynamic value not evaluated ({}); the default is used", label,
-                                       p.name, r.error));
+          notes_.push_back(fmt::format("{}: parameter '{}': dynamic value not evaluated ({}); the default is used",
+                                       label, p.name, r.error));
           continue;
         }
         v = r.value;
@@ -282,14 +291,14 @@ class Builder {
       const ParamDef* def = t.find_param_or_alias(a.name);
       if (!def) {
         missing_param(t.name + "." + a.name,
-                      fmt::format("{}: parameter array '{}' dropped (matgraph's {} has no such parameter)", label, a.name, t.name));
+                      fmt::format("{}: parameter array '{}' dropped (matgraph's {} has no such parameter)", label,
+                                  a.name, t.name));
         continue;
       }
       apply(nodes_[id], t, *def, convert_array(a, *def), label, fmt::format("{} cells", a.cells.size()));
     }
     if (n.has_params_graph)
       notes_.push_back(fmt::format("{}: its parameter graph (paramsGraphs, FX-Map script) is not imported", label));
-
   }
 
   void map_outputs(int i, int id, const NodeType& t) {
@@ -312,7 +321,6 @@ class Builder {
       }
       src_[i][k] = {id, slot};
     }
-
   }
 
   void map_inputs(const SbsNode& n, int id, const NodeType& t) {
@@ -343,8 +351,9 @@ class Builder {
       nodes_[k].params["colorswitch"] = ParamValue::boolean(color);
       resolve_kinds(k);
       connect({k, 0}, id, s.name, label);
-      notes_.push_back(fmt::format("{}: input '{}' is not connected in the file; fed {}, as Substance reads an empty input",
-                                   label, s.name, color ? "transparent black" : "black"));
+      notes_.push_back(
+          fmt::format("{}: input '{}' is not connected in the file; fed {}, as Substance reads an empty input", label,
+                      s.name, color ? "transparent black" : "black"));
     }
   }
 
@@ -360,7 +369,8 @@ class Builder {
                       fmt::format("{}: parameter '{}': {}; the default is used", label, def.name, c.why));
         break;
       case Conversion::Failed:
-        notes_.push_back(fmt::format("{}: parameter '{}': {} (value {}); the default is used", label, def.name, c.why, shown));
+        notes_.push_back(
+            fmt::format("{}: parameter '{}': {} (value {}); the default is used", label, def.name, c.why, shown));
         break;
     }
   }
@@ -399,20 +409,22 @@ class Builder {
     if (first && !input_bridge) {
       Source s = src_[first->src][first->src_out];
       for (auto& out : src_[i]) out = s;
-      subs_.push_back(fmt::format("{}: unknown filter; its input '{}' (from node {}) passed through", label, first->slot,
-                                  g_.nodes[first->src].uid));
+      subs_.push_back(fmt::format("{}: unknown filter; its input '{}' (from node {}) passed through", label,
+                                  first->slot, g_.nodes[first->src].uid));
       return;
     }
     bool color = n.outputs[0].color;
     const NodeType* noise = reg_.find("fractal_sum_base");
     int id;
-    if (!color && !input_bridge && noise && noise->outputs.size() == 1 && noise->outputs[0].kind == OutputKindRule::Gray) {
+    if (!color && !input_bridge && noise && noise->outputs.size() == 1 &&
+        noise->outputs[0].kind == OutputKindRule::Gray) {
       id = add("n" + n.uid, noise->name, noise, n.pos);
       if (const ParamDef* d = noise->find_param("randomseed")) {
         double seed = static_cast<double>(core_detail::fnv1a(n.uid) % 1000);
         for (const auto& p : n.params)
           if (p.name == "randomseed" && !p.dynamic && !p.constant.v.empty()) seed = p.constant.v[0];
-        nodes_[id].params["randomseed"] = ParamValue::integer(static_cast<std::int64_t>(std::clamp(seed, d->min, d->max)));
+        nodes_[id].params["randomseed"] =
+            ParamValue::integer(static_cast<std::int64_t>(std::clamp(seed, d->min, d->max)));
       }
       subs_.push_back(fmt::format("{}: unknown generator; replaced by fractal_sum_base (grayscale noise)", label));
     } else {
@@ -450,9 +462,8 @@ class Builder {
     Graph out;
     out.name = g_.identifier;
     out.seed = g_.randomseed.value_or(0);
-    nlohmann::ordered_json meta = {{"source", "sbs"},
-                                   {"file", std::filesystem::path(file_).filename().string()},
-                                   {"sbs_graph", g_.identifier}};
+    nlohmann::ordered_json meta = {
+        {"source", "sbs"}, {"file", std::filesystem::path(file_).filename().string()}, {"sbs_graph", g_.identifier}};
     out.metadata_json = meta.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
     int removed = 0;
     for (std::size_t i = 0; i < nodes_.size(); ++i) {
@@ -466,7 +477,8 @@ class Builder {
     }
     for (const auto& e : edges_)
       if (keep[e.from] && keep[e.to]) out.connect(nodes_[e.from].id, e.from_slot, nodes_[e.to].id, e.to_slot);
-    if (removed) notes_.push_back(fmt::format("removed {} node{} that feed no output", removed, removed == 1 ? "" : "s"));
+    if (removed)
+      notes_.push_back(fmt::format("removed {} node{} that feed no output", removed, removed == 1 ? "" : "s"));
     return out;
   }
 
@@ -477,19 +489,21 @@ class Builder {
       for (const auto& name : base_params())
         if (auto it = base_counts_.find(name); it != base_counts_.end())
           parts.push_back(fmt::format("{} on {} node{}", name, it->second, it->second == 1 ? "" : "s"));
-      notes_.push_back(fmt::format("base parameters ignored (matgraph evaluates every node at the output resolution, "
-                                   "in float): {}",
-                                   fmt::join(parts, ", ")));
+      notes_.push_back(
+          fmt::format("base parameters ignored (matgraph evaluates every node at the output resolution, "
+                      "in float): {}",
+                      fmt::join(parts, ", ")));
     }
     if (use_.rand)
-      notes_.push_back(fmt::format("dynamic values use rand: evaluated once, deterministically, from the graph seed ({}) "
-                                   "and the node",
-                                   g_.randomseed.value_or(0)));
+      notes_.push_back(
+          fmt::format("dynamic values use rand: evaluated once, deterministically, from the graph seed ({}) "
+                      "and the node",
+                      g_.randomseed.value_or(0)));
     if (!use_.builtins.empty())
-      notes_.push_back(fmt::format("dynamic values read {}: taken for the graph's size 2^{} x 2^{} (matgraph evaluates at "
-                                   "any resolution), seed {}, normal format 0 (DirectX), time 0",
-                                   fmt::join(use_.builtins, ", "), g_.sizelog2[0], g_.sizelog2[1],
-                                   g_.randomseed.value_or(0)));
+      notes_.push_back(
+          fmt::format("dynamic values read {}: taken for the graph's size 2^{} x 2^{} (matgraph evaluates at "
+                      "any resolution), seed {}, normal format 0 (DirectX), time 0",
+                      fmt::join(use_.builtins, ", "), g_.sizelog2[0], g_.sizelog2[1], g_.randomseed.value_or(0)));
   }
 
   // The graph must validate: a parameter value that still fails is reset to its default (noted);
@@ -553,12 +567,14 @@ SbsImport import_sbs(const std::string& path, const SbsImportOptions& opts) {
   auto size = std::filesystem::file_size(path, ec);
   if (ec) throw IoError(fmt::format("cannot read '{}': {}", path, ec.message()));
   if (size > opts.max_bytes)
-    throw ParseError(fmt::format("{}: the file is {} bytes, more than the limit of {} bytes", path, size, opts.max_bytes));
+    throw ParseError(
+        fmt::format("{}: the file is {} bytes, more than the limit of {} bytes", path, size, opts.max_bytes));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(fmt::format("cannot read '{}'", path));
   std::string text(static_cast<std::size_t>(size), '\0');
   in.read(text.data(), static_cast<std::streamsize>(size));
-  if (in.gcount() != static_cast<std::streamsize>(size)) throw IoError(fmt::format("cannot read '{}': short read", path));
+  if (in.gcount() != static_cast<std::streamsize>(size))
+    throw IoError(fmt::format("cannot read '{}': short read", path));
   return import_sbs_text(text, opts, path);
 }
 
@@ -571,13 +587,14 @@ Graph load_sbs(const std::string& path, bool lenient) {
   const auto& rep = r.report;
   if (!rep.missing_node_types.empty())
     parts.push_back(fmt::format("missing node types: {}", fmt::join(rep.missing_node_types, ", ")));
-  if (!rep.missing_params.empty()) parts.push_back(fmt::format("missing parameters: {}", fmt::join(rep.missing_params, ", ")));
+  if (!rep.missing_params.empty())
+    parts.push_back(fmt::format("missing parameters: {}", fmt::join(rep.missing_params, ", ")));
   if (parts.empty()) {
     for (const auto& n : rep.notes)
       if (n.rfind("validation: ", 0) == 0) parts.push_back(n);
   }
-  throw ImportError(fmt::format("{}: cannot import{}: {}", path, lenient ? "" : " strictly (a lenient import substitutes)",
-                                fmt::join(parts, "; ")));
+  throw ImportError(fmt::format("{}: cannot import{}: {}", path,
+                                lenient ? "" : " strictly (a lenient import substitutes)", fmt::join(parts, "; ")));
 }
 
 }  // namespace matgraph

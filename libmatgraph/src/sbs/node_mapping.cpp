@@ -33,8 +33,8 @@ void clamp_into(std::vector<double>& x, const ParamDef& def, std::vector<std::st
     if (x[i] < lo || x[i] > hi) {
       double c = std::clamp(x[i], lo, hi);
       if (changed++ == 0)
-        first = fmt::format("value {}{} clamped to [{}, {}]", num(x[i]), x.size() > 1 ? fmt::format(" (element {})", i) : "",
-                            num(lo), num(hi));
+        first = fmt::format("value {}{} clamped to [{}, {}]", num(x[i]),
+                            x.size() > 1 ? fmt::format(" (element {})", i) : "", num(lo), num(hi));
       x[i] = c;
     }
   }
@@ -81,7 +81,7 @@ double reduce_records(std::vector<std::vector<double>>& recs, std::size_t keep) 
 }  // namespace
 
 const std::vector<std::string>& base_params() {
-  static const std::vector<std::string> names = {"outputsize", "format", "pixelsize", "pixelratio",
+  static const std::vector<std::string> names = {"outputsize", "format",     "pixelsize", "pixelratio",
                                                  "tiling",     "randomseed", "quality"};
   return names;
 }
@@ -123,7 +123,8 @@ Conversion convert_value(const Value& v, const ParamDef& def) {
   switch (def.type) {
     case ParamType::Float:
     case ParamType::Int: {
-      if (v.width() > 1) c.notes.push_back(fmt::format("took the first of the {} components of a {}", v.width(), describe(v)));
+      if (v.width() > 1)
+        c.notes.push_back(fmt::format("took the first of the {} components of a {}", v.width(), describe(v)));
       x = {v.v[0]};
       clamp_into(x, def, c.notes);
       if (def.type == ParamType::Int) {
@@ -135,7 +136,8 @@ Conversion convert_value(const Value& v, const ParamDef& def) {
       return c;
     }
     case ParamType::Bool:
-      if (v.width() > 1) c.notes.push_back(fmt::format("took the first of the {} components of a {}", v.width(), describe(v)));
+      if (v.width() > 1)
+        c.notes.push_back(fmt::format("took the first of the {} components of a {}", v.width(), describe(v)));
       c.value = ParamValue::boolean(v.v[0] != 0.0);
       return c;
     case ParamType::Enum: {
@@ -164,8 +166,7 @@ Conversion convert_value(const Value& v, const ParamDef& def) {
       c.value = ParamValue::vec(std::move(x));
       return c;
     }
-    case ParamType::FloatArray:
-      return failed("an array parameter cannot be set from a single value");
+    case ParamType::FloatArray: return failed("an array parameter cannot be set from a single value");
   }
   return failed("unknown parameter type");
 }
@@ -181,7 +182,8 @@ Conversion convert_array(const SbsParamArray& a, const ParamDef& def) {
     if (a.name == "gradientrgba" && width == 5) {
       const Value* pos = cell.field("position");
       const Value* val = cell.field("value");
-      if (!pos || !val || pos->kind == ValueKind::String || val->kind == ValueKind::String || pos->v.empty() || val->v.empty())
+      if (!pos || !val || pos->kind == ValueKind::String || val->kind == ValueKind::String || pos->v.empty() ||
+          val->v.empty())
         return failed(fmt::format("gradient key {} lacks a numeric position or value", i));
       r = {pos->v[0]};
       if (val->width() >= 3) {
@@ -213,7 +215,8 @@ Conversion convert_array(const SbsParamArray& a, const ParamDef& def) {
   if (static_cast<int>(recs.size()) > def.max_records) {
     std::size_t before = recs.size();
     double dev = reduce_records(recs, static_cast<std::size_t>(def.max_records));
-    c.notes.push_back(fmt::format("{} keys reduced to {} (matgraph's limit), largest deviation {:.3g}", before, recs.size(), dev));
+    c.notes.push_back(
+        fmt::format("{} keys reduced to {} (matgraph's limit), largest deviation {:.3g}", before, recs.size(), dev));
   }
   std::vector<double> flat;
   for (const auto& r : recs) flat.insert(flat.end(), r.begin(), r.end());

@@ -14,7 +14,9 @@ namespace matgraph::sbs {
 
 namespace {
 
-bool is(const pugi::xml_node& n, const char* name) { return n.type() == pugi::node_element && std::strcmp(n.name(), name) == 0; }
+bool is(const pugi::xml_node& n, const char* name) {
+  return n.type() == pugi::node_element && std::strcmp(n.name(), name) == 0;
+}
 
 std::string clip(const std::string& s) { return s.size() > 60 ? s.substr(0, 60) + "..." : s; }
 
@@ -28,7 +30,8 @@ SbsParam read_param(const pugi::xml_node& p, const std::string& where) {
   pugi::xml_node name = p.child("name");
   if (!name || !name.attribute("v")) throw FormatError(fmt::format("{}: a <parameter> without <name>", where));
   out.name = name.attribute("v").as_string();
-  if (out.name.empty() || out.name.size() > 128) throw FormatError(fmt::format("{}: bad parameter name '{}'", where, clip(out.name)));
+  if (out.name.empty() || out.name.size() > 128)
+    throw FormatError(fmt::format("{}: bad parameter name '{}'", where, clip(out.name)));
   std::string pw = fmt::format("{} parameter '{}'", where, out.name);
   pugi::xml_node pv = p.child("paramValue");
   if (!pv) throw FormatError(fmt::format("{}: no <paramValue>", pw));
@@ -54,8 +57,8 @@ void check_outputsize(const SbsParam& p, const std::string& where) {
     throw FormatError(fmt::format("{}: outputsize must be numbers (log2 sizes), got {}", where, describe(v)));
   for (double x : v.v)
     if (x != static_cast<double>(static_cast<long long>(x)) || x < -kMaxOutputSizeLog2 || x > kMaxOutputSizeLog2)
-      throw FormatError(fmt::format("{}: outputsize {:.15g} is outside {}..{} (a log2 size: hostile or corrupt file)", where,
-                                    x, -kMaxOutputSizeLog2, kMaxOutputSizeLog2));
+      throw FormatError(fmt::format("{}: outputsize {:.15g} is outside {}..{} (a log2 size: hostile or corrupt file)",
+                                    where, x, -kMaxOutputSizeLog2, kMaxOutputSizeLog2));
 }
 
 // A parameter set twice (real files have them) takes the last value, as Substance does.
@@ -84,7 +87,8 @@ std::vector<SbsParamArray> read_arrays(const pugi::xml_node& arrays, const std::
     pa.name = child_v(a, "name");
     if (pa.name.empty()) throw FormatError(fmt::format("{}: a <paramsArray> without <name>", where));
     std::string aw = fmt::format("{} array '{}'", where, clip(pa.name));
-    for (pugi::xml_node c = a.child("paramsArrayCells").child("paramsArrayCell"); c; c = c.next_sibling("paramsArrayCell")) {
+    for (pugi::xml_node c = a.child("paramsArrayCells").child("paramsArrayCell"); c;
+         c = c.next_sibling("paramsArrayCell")) {
       if (pa.cells.size() >= 4096) throw FormatError(fmt::format("{}: more than 4096 cells", aw));
       SbsArrayCell cell;
       for (pugi::xml_node p = c.child("parameters").child("parameter"); p; p = p.next_sibling("parameter")) {
@@ -103,7 +107,8 @@ std::optional<std::array<double, 2>> read_pos(const pugi::xml_node& n, const std
   pugi::xml_node g = n.child("GUILayout").child("gpos");
   if (!g) return std::nullopt;
   auto x = parse_numbers(g.attribute("v").as_string(), where + " <gpos>");
-  if (x.size() < 2) throw FormatError(fmt::format("{} <gpos>: expected 'x y z', got '{}'", where, clip(g.attribute("v").as_string())));
+  if (x.size() < 2)
+    throw FormatError(fmt::format("{} <gpos>: expected 'x y z', got '{}'", where, clip(g.attribute("v").as_string())));
   return std::array<double, 2>{x[0], x[1]};
 }
 
@@ -119,7 +124,8 @@ std::pair<std::string, std::string> parse_path(const std::string& path, const st
     rest = rest.substr(0, q);
   }
   if (auto slash = rest.rfind('/'); slash != std::string::npos) rest = rest.substr(slash + 1);
-  if (rest.empty() || rest.size() > 128) throw FormatError(fmt::format("{}: instance path '{}' names no graph", where, clip(path)));
+  if (rest.empty() || rest.size() > 128)
+    throw FormatError(fmt::format("{}: instance path '{}' names no graph", where, clip(path)));
   std::string dep;
   const std::string key = "dependency=";
   if (auto d = query.find(key); d != std::string::npos) {
@@ -131,8 +137,8 @@ std::pair<std::string, std::string> parse_path(const std::string& path, const st
 
 // The node's implementation element (compFilter, compInstance, an output or input bridge):
 // sets its kind and type.
-pugi::xml_node read_implementation(const pugi::xml_node& cn, const SbsPackage& pkg, const std::string& where, SbsNode& n,
-                                   std::vector<std::string>& notes) {
+pugi::xml_node read_implementation(const pugi::xml_node& cn, const SbsPackage& pkg, const std::string& where,
+                                   SbsNode& n, std::vector<std::string>& notes) {
   pugi::xml_node impl = cn.child("compImplementation");
   if (!impl) throw FormatError(fmt::format("{}: no <compImplementation>", where));
   pugi::xml_node body;
@@ -145,7 +151,8 @@ pugi::xml_node read_implementation(const pugi::xml_node& cn, const SbsPackage& p
   if (is(body, "compFilter")) {
     n.kind = SbsNodeKind::Filter;
     n.type = child_v(body, "filter");
-    if (n.type.empty() || n.type.size() > 128) throw FormatError(fmt::format("{}: <compFilter> without a filter name", where));
+    if (n.type.empty() || n.type.size() > 128)
+      throw FormatError(fmt::format("{}: <compFilter> without a filter name", where));
   } else if (is(body, "compInstance")) {
     n.kind = SbsNodeKind::Instance;
     std::string path = child_v(body, "path");
@@ -165,9 +172,10 @@ pugi::xml_node read_implementation(const pugi::xml_node& cn, const SbsPackage& p
     n.kind = SbsNodeKind::InputBridge;
     n.type = "<compInputBridge>";
   } else {
-    throw FormatError(fmt::format("{}: unexpected <{}> in <compImplementation> (expected compFilter, compInstance, "
-                                  "compOutputBridge or compInputBridge)",
-                                  where, clip(body.name())));
+    throw FormatError(
+        fmt::format("{}: unexpected <{}> in <compImplementation> (expected compFilter, compInstance, "
+                    "compOutputBridge or compInputBridge)",
+                    where, clip(body.name())));
   }
   return body;
 }
@@ -175,7 +183,8 @@ pugi::xml_node read_implementation(const pugi::xml_node& cn, const SbsPackage& p
 // The node's outputs, with the identifiers its output bridgings give them.
 void read_node_outputs(const pugi::xml_node& cn, const pugi::xml_node& body, const std::string& where, SbsNode& n) {
   std::map<std::string, std::string> bridging;
-  for (pugi::xml_node b = body.child("outputBridgings").child("outputBridging"); b; b = b.next_sibling("outputBridging")) {
+  for (pugi::xml_node b = body.child("outputBridgings").child("outputBridging"); b;
+       b = b.next_sibling("outputBridging")) {
     std::string u = parse_uid(child_v(b, "uid"), where + " <outputBridging>");
     bridging[u] = child_v(b, "identifier");
   }
@@ -186,7 +195,8 @@ void read_node_outputs(const pugi::xml_node& cn, const pugi::xml_node& body, con
     std::string ct = child_v(o, "comptype");
     std::int64_t t = ct.empty() ? 1 : parse_integer(ct, where + " <comptype>");
     if (t != 1 && t != 2)
-      throw FormatError(fmt::format("{}: output {} has comptype {} (expected 1 colour or 2 grayscale)", where, out.uid, t));
+      throw FormatError(
+          fmt::format("{}: output {} has comptype {} (expected 1 colour or 2 grayscale)", where, out.uid, t));
     out.color = t == 1;
     if (auto it = bridging.find(out.uid); it != bridging.end()) out.identifier = it->second;
     for (const auto& prev : n.outputs)
@@ -202,12 +212,14 @@ void read_connections(const pugi::xml_node& cn, const std::string& where, SbsNod
     if (n.inputs.size() >= 256) throw FormatError(fmt::format("{}: more than 256 connections", where));
     SbsConnection sc;
     sc.slot = child_v(c, "identifier");
-    if (sc.slot.empty() || sc.slot.size() > 128) throw FormatError(fmt::format("{}: a connection without <identifier>", where));
+    if (sc.slot.empty() || sc.slot.size() > 128)
+      throw FormatError(fmt::format("{}: a connection without <identifier>", where));
     std::string cw = fmt::format("{} input '{}'", where, sc.slot);
     if (!c.child("connRef")) throw FormatError(fmt::format("{}: connection without <connRef>", cw));
     sc.ref = parse_uid(child_v(c, "connRef"), cw + " <connRef>");
     if (c.child("connRefOutput")) sc.ref_output = parse_uid(child_v(c, "connRefOutput"), cw + " <connRefOutput>");
-    if (!slots.insert(sc.slot).second) throw FormatError(fmt::format("{}: input '{}' is connected twice", where, sc.slot));
+    if (!slots.insert(sc.slot).second)
+      throw FormatError(fmt::format("{}: input '{}' is connected twice", where, sc.slot));
     n.inputs.push_back(std::move(sc));
   }
 }
@@ -215,8 +227,7 @@ void read_connections(const pugi::xml_node& cn, const std::string& where, SbsNod
 SbsNode read_node(const pugi::xml_node& cn, int ordinal, const SbsPackage& pkg, std::vector<std::string>& notes) {
   SbsNode n;
   pugi::xml_node uid = cn.child("uid");
-  if (!uid || !uid.attribute("v"))
-    throw FormatError(fmt::format("compNode #{} has no <uid>", ordinal + 1));
+  if (!uid || !uid.attribute("v")) throw FormatError(fmt::format("compNode #{} has no <uid>", ordinal + 1));
   n.uid = parse_uid(uid.attribute("v").as_string(), fmt::format("compNode #{}", ordinal + 1));
   const pugi::xml_node body = read_implementation(cn, pkg, fmt::format("node {}", n.uid), n, notes);
   const std::string where = n.label();
@@ -244,7 +255,8 @@ std::string SbsNode::label() const { return fmt::format("node {} ({})", uid, typ
 SbsPackage read_package(const pugi::xml_document& doc) {
   pugi::xml_node root = doc.document_element();
   if (!is(root, "package"))
-    throw FormatError(fmt::format("not a Substance package: the root element is <{}>, not <package>", clip(root.name())));
+    throw FormatError(
+        fmt::format("not a Substance package: the root element is <{}>, not <package>", clip(root.name())));
   SbsPackage pkg;
   for (pugi::xml_node d = root.child("dependencies").child("dependency"); d; d = d.next_sibling("dependency")) {
     std::string uid = child_v(d, "uid");
@@ -308,7 +320,8 @@ void read_inputs(const pugi::xml_node& gx, SbsGraph& g) {
     std::string id = child_v(p, "identifier");
     if (id.empty()) continue;
     Value v;
-    if (parse_constant_child(p.child("defaultValue"), fmt::format("graph input '{}' default", clip(id)), v)) g.inputs[id] = v;
+    if (parse_constant_child(p.child("defaultValue"), fmt::format("graph input '{}' default", clip(id)), v))
+      g.inputs[id] = v;
   }
 }
 
@@ -330,7 +343,8 @@ void read_outputs(const pugi::xml_node& gx, SbsGraph& g) {
 void read_nodes(const pugi::xml_node& gx, const SbsPackage& pkg, SbsGraph& g) {
   int ordinal = 0, connections = 0;
   for (pugi::xml_node cn = gx.child("compNodes").child("compNode"); cn; cn = cn.next_sibling("compNode"), ++ordinal) {
-    if (ordinal >= kMaxNodes) throw FormatError(fmt::format("graph '{}' has more than {} nodes", clip(g.identifier), kMaxNodes));
+    if (ordinal >= kMaxNodes)
+      throw FormatError(fmt::format("graph '{}' has more than {} nodes", clip(g.identifier), kMaxNodes));
     SbsNode n = read_node(cn, ordinal, pkg, g.notes);
     connections += static_cast<int>(n.inputs.size());
     if (connections > kMaxConnections)
@@ -363,7 +377,8 @@ void resolve_connections(SbsGraph& g) {
       }
     }
     if (n.kind == SbsNodeKind::OutputBridge && !g.output_index.count(n.graph_output))
-      throw FormatError(fmt::format("{}: feeds graph output {}, which <graphOutputs> does not declare", n.label(), n.graph_output));
+      throw FormatError(
+          fmt::format("{}: feeds graph output {}, which <graphOutputs> does not declare", n.label(), n.graph_output));
   }
 }
 

@@ -26,8 +26,8 @@ constexpr int kMaxOutputSizeLog2 = 12;
 struct SbsParam {
   std::string name;
   bool dynamic = false;
-  Value constant;          ///< when !dynamic
-  pugi::xml_node dyn;      ///< the <dynamicValue> element when dynamic
+  Value constant;      ///< when !dynamic
+  pugi::xml_node dyn;  ///< the <dynamicValue> element when dynamic
 };
 
 /// One cell of a parameter array (a gradient key, a curve point): its fields in file order.
@@ -91,7 +91,7 @@ struct SbsGraph {
   std::vector<SbsGraphOutput> outputs;
   std::map<std::string, int> output_index;  ///< graph output uid -> index in outputs
   std::map<std::string, Value> inputs;      ///< exposed parameters (paraminputs) -> default value
-  std::array<int, 2> sizelog2{9, 9};       ///< the graph's output size (log2), for $size / $sizelog2
+  std::array<int, 2> sizelog2{9, 9};        ///< the graph's output size (log2), for $size / $sizelog2
   std::optional<std::int64_t> randomseed;   ///< the graph's random seed base parameter
   std::vector<int> order;                   ///< node indices, sources before consumers
   std::vector<std::string> notes;           ///< things read but not fatal (unknown dependency, ...)

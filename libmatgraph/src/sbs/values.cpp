@@ -18,11 +18,11 @@ struct TagInfo {
 };
 
 constexpr TagInfo kTags[] = {
-    {"constantValueFloat1", ValueKind::Float, 1}, {"constantValueFloat2", ValueKind::Float, 2},
-    {"constantValueFloat3", ValueKind::Float, 3}, {"constantValueFloat4", ValueKind::Float, 4},
-    {"constantValueInt32", ValueKind::Int, 1},    {"constantValueInt1", ValueKind::Int, 1},
-    {"constantValueInt2", ValueKind::Int, 2},     {"constantValueInt3", ValueKind::Int, 3},
-    {"constantValueInt4", ValueKind::Int, 4},     {"constantValueBool", ValueKind::Bool, 1},
+    {"constantValueFloat1", ValueKind::Float, 1},  {"constantValueFloat2", ValueKind::Float, 2},
+    {"constantValueFloat3", ValueKind::Float, 3},  {"constantValueFloat4", ValueKind::Float, 4},
+    {"constantValueInt32", ValueKind::Int, 1},     {"constantValueInt1", ValueKind::Int, 1},
+    {"constantValueInt2", ValueKind::Int, 2},      {"constantValueInt3", ValueKind::Int, 3},
+    {"constantValueInt4", ValueKind::Int, 4},      {"constantValueBool", ValueKind::Bool, 1},
     {"constantValueString", ValueKind::String, 0},
 };
 
@@ -97,7 +97,8 @@ std::string child_v(const pugi::xml_node& n, const char* name) { return n.child(
 
 Value parse_constant(const pugi::xml_node& el, const std::string& where) {
   const TagInfo* t = find_tag(el.name());
-  if (!t) throw FormatError(fmt::format("{}: unexpected element <{}> (expected a constantValue*)", where, clip(el.name())));
+  if (!t)
+    throw FormatError(fmt::format("{}: unexpected element <{}> (expected a constantValue*)", where, clip(el.name())));
   pugi::xml_attribute a = el.attribute("v");
   std::string what = fmt::format("{} <{}>", where, t->tag);
   if (!a) {

@@ -119,8 +119,8 @@ void parse_xml_limited(const std::string& text, std::size_t max_bytes, int max_d
   std::size_t deep = scan_depth(text, max_depth);
   if (deep != std::string_view::npos) {
     auto [line, col] = line_column(text, deep);
-    throw FormatError(fmt::format("XML nested deeper than {} levels (at offset {}, line {}, column {})", max_depth,
-                                  deep, line, col));
+    throw FormatError(
+        fmt::format("XML nested deeper than {} levels (at offset {}, line {}, column {})", max_depth, deep, line, col));
   }
   pugi::xml_parse_result r = doc.load_buffer(text.data(), text.size(), pugi::parse_default, pugi::encoding_auto);
   if (!r) {
@@ -138,7 +138,8 @@ void parse_xml_limited(const std::string& text, std::size_t max_bytes, int max_d
         if (text.find('<') == std::string::npos) what = "not XML";
         break;
     }
-    throw FormatError(fmt::format("{}: {} at offset {} (line {}, column {})", what, r.description(), offset, line, col));
+    throw FormatError(
+        fmt::format("{}: {} at offset {} (line {}, column {})", what, r.description(), offset, line, col));
   }
   pugi::xml_node first = doc.document_element();
   if (!first) throw FormatError("not XML (no element found)");

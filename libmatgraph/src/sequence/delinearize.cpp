@@ -12,7 +12,8 @@ namespace matgraph {
 namespace {
 
 // The graph's nodes from the node sequence (ids n<i>_<type>); returns their types.
-std::vector<const NodeType*> add_nodes(Graph& g, const NodeSequence& nodes, const Vocabulary& vocab, const Registry& reg) {
+std::vector<const NodeType*> add_nodes(Graph& g, const NodeSequence& nodes, const Vocabulary& vocab,
+                                       const Registry& reg) {
   const auto& nt = nodes.types;
   if (nt.size() < 2 || nt.front() != vocab.node_start() || nt.back() != vocab.node_stop())
     throw ValidationError("node sequence: must start with the start token and end with the stop token");
@@ -28,7 +29,8 @@ std::vector<const NodeType*> add_nodes(Graph& g, const NodeSequence& nodes, cons
 }
 
 // The edges from the pointer pairs into the slot list.
-void add_edges(Graph& g, const std::vector<const NodeType*>& types, const std::vector<SlotEntry>& slots, const std::vector<int>& edges) {
+void add_edges(Graph& g, const std::vector<const NodeType*>& types, const std::vector<SlotEntry>& slots,
+               const std::vector<int>& edges) {
   auto id = [&g](int node) { return g.nodes()[static_cast<std::size_t>(node)].id; };
   if (edges.size() < 2 || edges.front() != 0 || edges.back() != 1 || edges.size() % 2 != 0)
     throw ValidationError("edge sequence: must be start (0), pointer pairs, stop (1)");
@@ -36,23 +38,29 @@ void add_edges(Graph& g, const std::vector<const NodeType*>& types, const std::v
   for (std::size_t i = 1; i + 1 < edges.size(); i += 2) {
     const int in = edges[i], out = edges[i + 1];
     if (in < 2 || out < 2 || in >= static_cast<int>(slots.size()) || out >= static_cast<int>(slots.size()))
-      throw ValidationError(fmt::format("edge sequence position {}: pointer outside the slot list ({} slots)", i, slots.size()));
+      throw ValidationError(
+          fmt::format("edge sequence position {}: pointer outside the slot list ({} slots)", i, slots.size()));
     const SlotEntry& a = slots[static_cast<std::size_t>(in)];
     const SlotEntry& b = slots[static_cast<std::size_t>(out)];
     if (!a.is_input) throw ValidationError(fmt::format("edge sequence position {}: slot {} is not an input", i, in));
-    if (b.is_input) throw ValidationError(fmt::format("edge sequence position {}: slot {} is not an output", i + 1, out));
+    if (b.is_input)
+      throw ValidationError(fmt::format("edge sequence position {}: slot {} is not an output", i + 1, out));
     if (a.node == b.node) throw ValidationError(fmt::format("edge sequence position {}: a node feeds itself", i));
-    if (!used_inputs.insert(in).second) throw ValidationError(fmt::format("edge sequence position {}: input slot {} fed twice", i, in));
-    g.connect(id(b.node), types[static_cast<std::size_t>(b.node)]->outputs[static_cast<std::size_t>(b.slot)].name, id(a.node),
-              types[static_cast<std::size_t>(a.node)]->inputs[static_cast<std::size_t>(a.slot)].name);
+    if (!used_inputs.insert(in).second)
+      throw ValidationError(fmt::format("edge sequence position {}: input slot {} fed twice", i, in));
+    g.connect(id(b.node), types[static_cast<std::size_t>(b.node)]->outputs[static_cast<std::size_t>(b.slot)].name,
+              id(a.node), types[static_cast<std::size_t>(a.node)]->inputs[static_cast<std::size_t>(a.slot)].name);
   }
 }
 
 // Every node's parameters from the parameter sequence.
-void read_params(Graph& g, const std::vector<const NodeType*>& types, const ParamSequence& params, const Vocabulary& vocab) {
+void read_params(Graph& g, const std::vector<const NodeType*>& types, const ParamSequence& params,
+                 const Vocabulary& vocab) {
   const auto& tok = params.tokens;
   std::size_t p = 0, at = 0;  // at: the position of the token read last (what an error names)
-  auto fail = [&](const std::string& what) { throw ValidationError(fmt::format("parameter sequence position {}: {}", at, what)); };
+  auto fail = [&](const std::string& what) {
+    throw ValidationError(fmt::format("parameter sequence position {}: {}", at, what));
+  };
   auto next = [&]() {
     at = p;
     if (p >= tok.size()) fail("ends early");
@@ -66,9 +74,11 @@ void read_params(Graph& g, const std::vector<const NodeType*>& types, const Para
     for (const ParamDef* d : sequence_detail::sorted_params(t)) {
       auto value = [&](int element) {
         const int v = next();
-        if (v < 0 || v >= vocab.bins()) fail(fmt::format("expected a value of {}.{}, got token {}", t.name, d->name, v));
+        if (v < 0 || v >= vocab.bins())
+          fail(fmt::format("expected a value of {}.{}, got token {}", t.name, d->name, v));
         const Vocabulary::Range r = vocab.range(t.name, d->name, element);
-        if (r.direct && v > r.max - r.min) fail(fmt::format("value {} of {}.{} beyond its {} choices", v, t.name, d->name, r.max - r.min + 1));
+        if (r.direct && v > r.max - r.min)
+          fail(fmt::format("value {} of {}.{} beyond its {} choices", v, t.name, d->name, r.max - r.min + 1));
         return vocab.dequantize(v, r);
       };
       ParamValue pv;

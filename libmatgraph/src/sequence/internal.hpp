@@ -11,6 +11,8 @@ namespace matgraph::sequence_detail {
 std::vector<const ParamDef*> sorted_params(const NodeType& t);
 
 /// Number of values of a fixed-size parameter (everything but FloatArray).
-inline int fixed_width(const ParamDef& d) { return d.type == ParamType::Int || d.type == ParamType::FloatVec ? std::max(d.width, 1) : 1; }
+inline int fixed_width(const ParamDef& d) {
+  return d.type == ParamType::Int || d.type == ParamType::FloatVec ? std::max(d.width, 1) : 1;
+}
 
 }  // namespace matgraph::sequence_detail

@@ -26,7 +26,8 @@ std::vector<SlotEntry> slot_list(const NodeSequence& nodes, const Vocabulary& vo
   out.push_back(stop);
   for (std::size_t p = 1; p + 1 < nodes.types.size(); ++p) {
     const int tok = nodes.types[p];
-    if (tok < 0 || tok >= vocab.num_types()) throw ValidationError(fmt::format("node sequence position {}: token {} is not a node type", p, tok));
+    if (tok < 0 || tok >= vocab.num_types())
+      throw ValidationError(fmt::format("node sequence position {}: token {} is not a node type", p, tok));
     const NodeType& t = reg.at(vocab.type_name(tok));
     const int node = static_cast<int>(p) - 1, depth = p < nodes.depths.size() ? nodes.depths[p] : 0;
     for (std::size_t s = 0; s < t.outputs.size(); ++s)
@@ -51,7 +52,9 @@ Sources sources_of(const Graph& g, const std::vector<const NodeType*>& types) {
     if (to < 0 || from < 0) throw ValidationError(fmt::format("edge {} -> {}: no such node", e.from_node, e.to_node));
     const int in = types[static_cast<std::size_t>(to)]->input_index(e.to_slot);
     const int out = types[static_cast<std::size_t>(from)]->output_index(e.from_slot);
-    if (in < 0 || out < 0) throw ValidationError(fmt::format("edge {}:{} -> {}:{}: no such slot", e.from_node, e.from_slot, e.to_node, e.to_slot));
+    if (in < 0 || out < 0)
+      throw ValidationError(
+          fmt::format("edge {}:{} -> {}:{}: no such slot", e.from_node, e.from_slot, e.to_node, e.to_slot));
     src[static_cast<std::size_t>(to)][static_cast<std::size_t>(in)] = {from, out};
   }
   return src;
@@ -59,7 +62,8 @@ Sources sources_of(const Graph& g, const std::vector<const NodeType*>& types) {
 
 // Breadth-first search back from the outputs in the fixed usage order: the visit order, and each
 // node's depth (its distance from the outputs).
-std::vector<int> bfs_order(const Graph& g, const std::vector<const NodeType*>& types, const Sources& src, std::vector<int>& depth) {
+std::vector<int> bfs_order(const Graph& g, const std::vector<const NodeType*>& types, const Sources& src,
+                           std::vector<int>& depth) {
   const std::size_t n = types.size();
   std::vector<int> outputs;
   for (std::size_t i = 0; i < n; ++i)
@@ -89,7 +93,8 @@ std::vector<int> bfs_order(const Graph& g, const std::vector<const NodeType*>& t
     }
   }
   for (std::size_t i = 0; i < n; ++i)
-    if (depth[i] < 0) throw ValidationError(fmt::format("node '{}' does not reach an output (clean the graph first)", g.nodes()[i].id));
+    if (depth[i] < 0)
+      throw ValidationError(fmt::format("node '{}' does not reach an output (clean the graph first)", g.nodes()[i].id));
   return bfs;
 }
 
@@ -101,7 +106,8 @@ void add_edges(GraphSequences& s, const std::vector<const NodeType*>& types, con
     int at = 2;
     for (int i : s.order) {
       first_slot[static_cast<std::size_t>(i)] = at;
-      at += static_cast<int>(types[static_cast<std::size_t>(i)]->outputs.size() + types[static_cast<std::size_t>(i)]->inputs.size());
+      at += static_cast<int>(types[static_cast<std::size_t>(i)]->outputs.size() +
+                             types[static_cast<std::size_t>(i)]->inputs.size());
     }
   }
   s.edges.push_back(0);
@@ -115,7 +121,6 @@ void add_edges(GraphSequences& s, const std::vector<const NodeType*>& types, con
     }
   }
   s.edges.push_back(1);
-
 }
 
 // Parameters: per node a separator, then its parameters sorted by name, one token per element.
@@ -143,13 +148,15 @@ void add_params(GraphSequences& s, const Graph& g, const std::vector<const NodeT
       if (d.type == ParamType::FloatArray) {
         const int w = std::max(d.width, 1);
         for (std::size_t i = 0; i < v.values.size(); ++i) {
-          const int col = static_cast<int>(i % static_cast<std::size_t>(w)), rec = static_cast<int>(i / static_cast<std::size_t>(w));
+          const int col = static_cast<int>(i % static_cast<std::size_t>(w)),
+                    rec = static_cast<int>(i / static_cast<std::size_t>(w));
           push(vocab.quantize(v.values[i], vocab.range(t.name, d.name, col)), id, col, rec, ni);
         }
         push(vocab.param_array_end(), id, 0, static_cast<int>(v.values.size() / static_cast<std::size_t>(w)), ni);
       } else {
         for (std::size_t i = 0; i < v.values.size(); ++i)
-          push(vocab.quantize(v.values[i], vocab.range(t.name, d.name, static_cast<int>(i))), id, static_cast<int>(i), 0, ni);
+          push(vocab.quantize(v.values[i], vocab.range(t.name, d.name, static_cast<int>(i))), id, static_cast<int>(i),
+               0, ni);
       }
     }
   }

@@ -30,23 +30,19 @@ std::string key(const std::string& type, const std::string& param, int element) 
 Vocabulary::Range default_range(const ParamDef& d, int element, int bins) {
   Vocabulary::Range r;
   switch (d.type) {
-    case ParamType::Bool:
-      r = {0.0, 1.0, true};
-      break;
-    case ParamType::Enum:
-      r = {0.0, static_cast<double>(std::max<std::size_t>(d.choices.size(), 1) - 1), true};
-      break;
-    case ParamType::Int:
-      r = {d.min, d.max, d.max - d.min + 1.0 <= bins};
-      break;
+    case ParamType::Bool: r = {0.0, 1.0, true}; break;
+    case ParamType::Enum: r = {0.0, static_cast<double>(std::max<std::size_t>(d.choices.size(), 1) - 1), true}; break;
+    case ParamType::Int: r = {d.min, d.max, d.max - d.min + 1.0 <= bins}; break;
     default:
-      r = {d.min_per_column.empty() ? d.min : d.column_min(element), d.max_per_column.empty() ? d.max : d.column_max(element), false};
+      r = {d.min_per_column.empty() ? d.min : d.column_min(element),
+           d.max_per_column.empty() ? d.max : d.column_max(element), false};
   }
   return r;
 }
 
 int element_of(const ParamDef& d, std::size_t i) {
-  return d.type == ParamType::FloatArray ? static_cast<int>(i % static_cast<std::size_t>(std::max(d.width, 1))) : static_cast<int>(i);
+  return d.type == ParamType::FloatArray ? static_cast<int>(i % static_cast<std::size_t>(std::max(d.width, 1)))
+                                         : static_cast<int>(i);
 }
 
 }  // namespace
@@ -70,7 +66,8 @@ Vocabulary Vocabulary::fit(const std::vector<Graph>& graphs, int bins, const Reg
         if (d.type == ParamType::Bool || d.type == ParamType::Enum) continue;
         const ParamValue pv = n.param(t, d.name);
         for (std::size_t i = 0; i < pv.values.size(); ++i) {
-          auto [it, fresh] = seen.emplace(key(t.name, d.name, element_of(d, i)), std::make_pair(pv.values[i], pv.values[i]));
+          auto [it, fresh] =
+              seen.emplace(key(t.name, d.name, element_of(d, i)), std::make_pair(pv.values[i], pv.values[i]));
           if (!fresh) {
             it->second.first = std::min(it->second.first, pv.values[i]);
             it->second.second = std::max(it->second.second, pv.values[i]);
@@ -115,7 +112,8 @@ Vocabulary::Range Vocabulary::range(const std::string& type, const std::string& 
 }
 
 int Vocabulary::quantize(double v, const Range& r) const {
-  if (r.direct) return static_cast<int>(std::clamp(std::llround(v - r.min), 0LL, static_cast<long long>(r.max - r.min)));
+  if (r.direct)
+    return static_cast<int>(std::clamp(std::llround(v - r.min), 0LL, static_cast<long long>(r.max - r.min)));
   if (!(r.max > r.min)) return 0;
   const double q = std::floor((v - r.min) / (r.max - r.min) * bins_);
   return static_cast<int>(std::clamp(q, 0.0, static_cast<double>(bins_ - 1)));
@@ -147,7 +145,8 @@ Vocabulary Vocabulary::from_json(const std::string& text) {
     if (j.value("format", "") != "matgraph.vocabulary") throw ParseError("not a matgraph vocabulary");
     const int version = j.at("version").get<int>();
     if (version > kVocabularyFormatVersion)
-      throw ParseError(fmt::format("vocabulary version {} is newer than this library reads ({})", version, kVocabularyFormatVersion));
+      throw ParseError(fmt::format("vocabulary version {} is newer than this library reads ({})", version,
+                                   kVocabularyFormatVersion));
     v.bins_ = j.at("bins").get<int>();
     v.max_outputs_ = j.at("max_outputs").get<int>();
     v.types_ = j.at("types").get<std::vector<std::string>>();
@@ -164,10 +163,12 @@ Vocabulary Vocabulary::from_json(const std::string& text) {
 }
 
 bool Vocabulary::operator==(const Vocabulary& o) const {
-  if (bins_ != o.bins_ || max_outputs_ != o.max_outputs_ || types_ != o.types_ || ranges_.size() != o.ranges_.size()) return false;
+  if (bins_ != o.bins_ || max_outputs_ != o.max_outputs_ || types_ != o.types_ || ranges_.size() != o.ranges_.size())
+    return false;
   for (const auto& [k, r] : ranges_) {
     auto it = o.ranges_.find(k);
-    if (it == o.ranges_.end() || it->second.min != r.min || it->second.max != r.max || it->second.direct != r.direct) return false;
+    if (it == o.ranges_.end() || it->second.min != r.min || it->second.max != r.max || it->second.direct != r.direct)
+      return false;
   }
   return true;
 }
