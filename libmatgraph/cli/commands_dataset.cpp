@@ -228,8 +228,9 @@ void write_figures(const json& m, StatsFiles& files) {
   }
 }
 
-// A contact sheet of `count` random samples (in dataset order).
-void write_contact_sheet(const Dataset& all, int count, std::mt19937_64& rng, StatsFiles& files) {
+// A contact sheet of `count` random samples (in dataset order); the report records which sample
+// ("sample I": index I of the split "all") each tile shows.
+void write_sample_sheet(const Dataset& all, int count, std::mt19937_64& rng, StatsFiles& files, json& report) {
   const std::int64_t n = all.size();
   std::vector<std::int64_t> idx(static_cast<std::size_t>(n));
   std::iota(idx.begin(), idx.end(), 0);
@@ -237,13 +238,17 @@ void write_contact_sheet(const Dataset& all, int count, std::mt19937_64& rng, St
   idx.resize(static_cast<std::size_t>(std::min<std::int64_t>(n, count)));
   std::sort(idx.begin(), idx.end());
   std::vector<at::Tensor> imgs;
-  std::vector<std::string> labels;
+  std::vector<std::string> labels, shows;
   for (std::int64_t i : idx) {
     DatasetSample s = all.at(i);
     imgs.push_back(resize_image(s.image, 128));
     labels.push_back(s.base_id.substr(0, 20));
+    shows.push_back(fmt::format("sample {}", i));
   }
-  files.save("contact_sheet.png", contact_sheet(imgs, 8, 4, labels));
+  const fs::path path = files.out / "contact_sheet.png";
+  report["contact_sheet"] = {{"file", "contact_sheet.png"},
+                             {"tiles", write_contact_sheet(path.string(), imgs, 8, 4, labels, shows)}};
+  files.written.push_back(path.string());
 }
 
 // The encoder's leave-one-out retrieval recall over (at most `max` random) samples, labelled by
@@ -309,7 +314,7 @@ void add_stats(CLI::App& parent) {
     report["counts"] = m["counts"];
     write_figures(m, files);
     std::mt19937_64 rng(o->seed);
-    if (o->sheet > 0 && all.size() > 0) write_contact_sheet(all, o->sheet, rng, files);
+    if (o->sheet > 0 && all.size() > 0) write_sample_sheet(all, o->sheet, rng, files, report);
     if (o->recall_max > 1 && all.size() > 1) report_retrieval(all, m, o->recall_max, rng, report);
     report["samples"] = m["samples"];
     report["train"] = m["train"];

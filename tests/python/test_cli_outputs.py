@@ -123,6 +123,23 @@ def test_corpus_sheet_tiles_are_the_renders_of_their_files(cli, tmp_path):
         assert (written - expected).abs().max().item() <= EIGHT_BIT
 
 
+def test_dataset_stats_sheet_tiles_are_the_samples_they_name(cli, tmp_path):
+    data = tmp_path / "ds"
+    run(cli, "dataset", "build", "--sources", REPO / "examples" / "graphs", "--out", data, "--variations", 2,
+        "--res", 32, "--image-res", 16, "-q")
+    run(cli, "dataset", "stats", data, "--sheet", 5, "--recall-max", 0)
+    stats = json.loads((data / "stats" / "stats.json").read_text())
+    sheet = matgraph.read_image(data / "stats" / stats["contact_sheet"]["file"])
+    tiles = stats["contact_sheet"]["tiles"]
+    assert len(tiles) == 5
+    samples = matgraph.Dataset(data, split="all")
+    for tile in tiles:
+        index = int(tile["shows"].removeprefix("sample "))
+        sample = samples[index]
+        assert tile["label"] == sample["base_id"][:20]
+        check_sheet_tile(sheet, tile, sample["image"], f"dataset sample {index}")
+
+
 def test_save_material_writes_an_unbatched_render_in_colour(tmp_path):
     g = matgraph.Graph.load(REPO / "examples" / "graphs" / "rusted_metal.json")
     maps = g.evaluate(32)
