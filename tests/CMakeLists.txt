@@ -21,7 +21,7 @@ matgraph_node_tests(atomic
   test_atomic.cpp test_blend.cpp test_blur.cpp test_curve.cpp test_directionalwarp.cpp test_dirmotionblur.cpp
   test_distance.cpp test_dyngradient.cpp test_emboss.cpp test_fxmaps.cpp test_gradient.cpp
   test_grayscaleconversion.cpp test_hsl.cpp test_levels.cpp test_normal.cpp test_sharpen.cpp test_shuffle.cpp
-  test_transformation.cpp test_uniform.cpp)
+  test_transformation.cpp test_uniform.cpp test_warp.cpp)
 matgraph_node_tests(library/filters/adjustments
   test_adjustments.cpp test_auto_levels.cpp test_histogram_range.cpp test_histogram_scan.cpp
   test_histogram_select.cpp test_invert.cpp)

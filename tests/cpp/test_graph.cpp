@@ -271,10 +271,39 @@ TEST_CASE("a version 1 file is read with its parameters rewritten to keep its lo
   CHECK(v1.find("b0")->params.at("Intensity").values[0] == Approx(1.6));
   // normal: intensity / 64 became intensity x 3/256.
   CHECK(v1.find("nm")->params.at("intensity").values[0] == Approx(4.0));
-  // A version 2 file is read as written, and files are written as version 2.
+  // A version 2 file keeps those parameters as written, and files are written as version 3.
   Graph v2 = Graph::from_json(R"({"format": "matgraph.graph", "version": 2,)" + body);
   CHECK(v2.find("u")->params.count("outputcolor") == 0);
   CHECK(v2.find("t")->params.at("matrix22").values == std::vector<double>{1, 2, -1, 3});
-  CHECK(v1.to_json().find("\"version\": 2") != std::string::npos);
+  CHECK(v1.to_json().find("\"version\": 3") != std::string::npos);
   CHECK(Graph::from_json(v1.to_json()) == v1);
+}
+
+TEST_CASE("a version 2 file is read with edge_detect and make_it_tile_photo rewritten", "[graph][json]") {
+  const std::string body = R"(
+    "nodes": [
+      {"id": "src", "type": "perlin_noise"},
+      {"id": "e", "type": "edge_detect", "params": {"edge_width": 0.5}},
+      {"id": "e2", "type": "edge_detect", "params": {"invert": true, "edge_roundness": 2}},
+      {"id": "p", "type": "make_it_tile_photo_grayscale", "params": {"Mask_Size_V": 0.2}},
+      {"id": "o", "type": "output_roughness"}],
+    "edges": [{"from": "src", "to": "e:input"}, {"from": "src", "to": "e2:input"}, {"from": "src", "to": "p:Source"},
+              {"from": "e", "to": "o:input"}]})";
+  Graph v2 = Graph::from_json(R"({"format": "matgraph.graph", "version": 2,)" + body);
+  // edge_detect: version 2's white edges are version 3's inverted output; its default roundness 0 is kept.
+  CHECK(v2.find("e")->params.at("invert").values[0] == 1.0);
+  CHECK(v2.find("e")->params.at("edge_roundness").values[0] == 0.0);
+  CHECK(v2.find("e")->params.at("edge_width").values[0] == 1.0);  // clamped to the new range
+  CHECK(v2.find("e2")->params.at("invert").values[0] == 0.0);
+  CHECK(v2.find("e2")->params.at("edge_roundness").values[0] == 2.0);
+  // make_it_tile_photo: version 2's default band 0.5 made explicit, a set one kept.
+  CHECK(v2.find("p")->params.at("Mask_Size_H").values[0] == 0.5);
+  CHECK(v2.find("p")->params.at("Mask_Size_V").values[0] == 0.2);
+  // A version 3 file is read as written.
+  Graph v3 = Graph::from_json(R"({"format": "matgraph.graph", "version": 3,)" + body);
+  CHECK(v3.find("e")->params.count("invert") == 0);
+  CHECK(v3.find("p")->params.count("Mask_Size_H") == 0);
+  // A version 1 file passes through both upgrades.
+  Graph v1 = Graph::from_json(R"({"format": "matgraph.graph", "version": 1,)" + body);
+  CHECK(v1.find("e")->params.at("invert").values[0] == 1.0);
 }

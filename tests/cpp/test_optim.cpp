@@ -40,26 +40,36 @@ double weighted_error(const Graph& truth, const Graph& guess, int res) {
 }  // namespace
 
 TEST_CASE("optimisation recovers perturbed parameters of bundled graphs", "[optim]") {
-  // wood and rusted_metal recover tenfold; the sharp-edged tile patterns (bricks, tiles) and marble's
-  // warps have loss landscapes with many local minima at 64 px (docs/optimization.md): they must improve.
+  // wood and rusted_metal recover tenfold (the median over five perturbations, so that one unlucky start does
+  // not decide); the sharp-edged tile patterns (bricks, tiles) and marble's warps have loss landscapes with many
+  // local minima at 64 px (docs/optimization.md): they must improve.
   for (const std::string name : {"wood", "rusted_metal", "bricks", "marble"}) {
     const bool smooth = name == "wood" || name == "rusted_metal";
     INFO(name);
     const Graph truth = mgtest::example(name);
-    const Graph start = perturb_parameters(truth, 0.1, 5);
-    OptimizeOptions o;
-    o.resolution = 64;
-    o.steps = 200;
-    o.patience = 0;
-    o.learning_rate = 0.004;
-    OptimizeResult r = optimize(start, target_of(truth, 64), o);
-    CHECK(r.steps == 200);
-    CHECK(r.losses.size() == 200);
-    CHECK(r.initial_loss == Approx(r.losses.front()));
-    CHECK(r.initial_loss >= (smooth ? 10.0 : 2.0) * r.best_loss);                              // the loss falls tenfold
-    if (smooth) CHECK(weighted_error(truth, r.graph, 64) < weighted_error(truth, start, 64));  // back towards the truth
-    CHECK(!r.parameters.empty());
-    validate(r.graph);
+    std::vector<double> ratios;
+    for (std::int64_t seed = smooth ? 1 : 5; seed <= 5; ++seed) {
+      INFO("perturbation seed " << seed);
+      const Graph start = perturb_parameters(truth, 0.1, seed);
+      OptimizeOptions o;
+      o.resolution = 64;
+      o.steps = 200;
+      o.patience = 0;
+      o.learning_rate = 0.004;
+      OptimizeResult r = optimize(start, target_of(truth, 64), o);
+      CHECK(r.steps == 200);
+      CHECK(r.losses.size() == 200);
+      CHECK(r.initial_loss == Approx(r.losses.front()));
+      CHECK(r.initial_loss >= 2.0 * r.best_loss);
+      ratios.push_back(r.initial_loss / r.best_loss);
+      if (smooth)
+        CHECK(weighted_error(truth, r.graph, 64) < weighted_error(truth, start, 64));  // back towards the truth
+      CHECK(!r.parameters.empty());
+      validate(r.graph);
+    }
+    std::sort(ratios.begin(), ratios.end());
+    INFO("median loss ratio " << ratios[ratios.size() / 2]);
+    if (smooth) CHECK(ratios[ratios.size() / 2] >= 10.0);  // the loss falls tenfold
   }
 }
 

@@ -189,8 +189,8 @@ struct Edge {
 };
 
 /// The current version of the JSON graph format written by Graph::to_json. Version 1 files are
-/// read with their parameters rewritten to look as they did (docs/graph-format.md).
-constexpr int kGraphFormatVersion = 2;
+/// read with their parameters rewritten to look as they did (docs/graph-format.md); so are version 2 files.
+constexpr int kGraphFormatVersion = 3;
 
 /// A material graph: nodes, edges and graph-level settings.
 class MATGRAPH_API Graph {

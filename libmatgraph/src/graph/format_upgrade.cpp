@@ -88,12 +88,28 @@ void upgrade_normal(Node& n) {
   n.params["intensity"] = ParamValue::real(std::min(intensity * 4.0 / 3.0, 256.0));
 }
 
+void upgrade_edge_detect(Node& n) {
+  // Version 2 drew white edges on black (`invert` for black ones), its default roundness 0; version 3 follows
+  // Substance's graph: black edges on white by default, roundness 4, widths from 1.
+  n.params["invert"] = ParamValue::boolean(values_or(n, "invert", {0.0})[0] == 0.0);
+  if (!n.params.count("edge_roundness")) n.params["edge_roundness"] = ParamValue::real(0.0);
+  if (n.params.count("edge_width"))
+    n.params["edge_width"] = ParamValue::real(std::clamp(n.params["edge_width"].values.at(0), 1.0, 16.0));
+}
+
+void upgrade_make_it_tile_photo(Node& n) {
+  // Version 2's default band width was 0.5; version 3's (Substance's) is 0.1.
+  for (const char* p : {"Mask_Size_H", "Mask_Size_V"})
+    if (!n.params.count(p)) n.params[p] = ParamValue::real(0.5);
+}
+
 }  // namespace
 
 void upgrade_graph(Graph& g, int from_version) {
   if (from_version < 1 || from_version > kGraphFormatVersion)
     throw ValidationError("graph format version " + std::to_string(from_version) + " is unknown");
   if (from_version == 1) upgrade_from_version_1(g);
+  if (from_version <= 2) upgrade_from_version_2(g);
 }
 
 void upgrade_from_version_1(Graph& g) {
@@ -105,6 +121,17 @@ void upgrade_from_version_1(Graph& g) {
     if (n.type == "normal") upgrade_normal(n);
     if (n.type == "slope_blur" || n.type == "slope_blur_grayscale" || n.type == "slope_blur_grayscale_2")
       upgrade_slope_blur(n);
+  }
+}
+
+void upgrade_from_version_2(Graph& g) {
+  for (Node& n : g.nodes()) {
+    if (n.type == "edge_detect") upgrade_edge_detect(n);
+    if (n.type == "make_it_tile_photo_grayscale") upgrade_make_it_tile_photo(n);
+    if (n.type == "vector_morph_grayscale")  // version 2 moved (2 RG - 1) x amount, version 3 (RG - 0.5) x amount
+      n.params["amount"] = ParamValue::real(std::min(2.0 * values_or(n, "amount", {0.1})[0], 4.0));
+    if (n.type == "non_uniform_blur_grayscale" && !n.params.count("Intensity"))
+      n.params["Intensity"] = ParamValue::real(0.2);  // version 2's default; version 3's is Substance's 10
   }
 }
 

@@ -12,3 +12,13 @@ namespace matgraph {
 void upgrade_from_version_1(Graph& g);
 
 }  // namespace matgraph
+
+namespace matgraph {
+
+/// Rewrites the parameters of a graph read from format version 2 for version 3's node semantics:
+/// `edge_detect` (Substance's construction: black edges on white, default roundness 4) and
+/// `make_it_tile_photo_grayscale` (default band width 0.1). `warp`'s half-pixel change of slope
+/// (backward differences) has no parameter to convert.
+void upgrade_from_version_2(Graph& g);
+
+}  // namespace matgraph

@@ -235,7 +235,7 @@ Graph Graph::from_json(const std::string& text, const Registry& reg) {
       g.connect(fn, fs, tn, ts);
     }
   }
-  if (version == 1) upgrade_from_version_1(g);
+  if (version < kGraphFormatVersion) upgrade_graph(g, version);
   return g;
 }
 

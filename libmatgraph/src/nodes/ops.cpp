@@ -1,6 +1,8 @@
 #include "nodes/ops.hpp"
+
 #include "core/hash.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -51,6 +53,44 @@ std::pair<at::Tensor, at::Tensor> gradient_wrap(const at::Tensor& img, bool sobe
   at::Tensor du = (at::roll(dx_src, -1, 3) - at::roll(dx_src, 1, 3)) * (W / 2.0);
   at::Tensor dv = (at::roll(dy_src, -1, 2) - at::roll(dy_src, 1, 2)) * (H / 2.0);
   return {du, dv};
+}
+
+int auto_mip_level(const std::vector<double>& m, const std::vector<double>& offset, std::int64_t res) {
+  const double r = std::max(std::hypot(m[0], m[2]), std::hypot(m[1], m[3]));
+  int level = 0;
+  for (int i = 0; i < 12; ++i)
+    if (r >= std::pow(2.0, i + 0.5)) ++level;
+  const double k = std::abs(m[0]) + std::abs(m[2]);
+  const bool diagonal = m[1] == 0.0 && m[2] == 0.0 && std::abs(m[0]) == std::abs(m[3]);
+  const bool anti = m[0] == 0.0 && m[3] == 0.0 && std::abs(m[1]) == std::abs(m[2]);
+  const bool power_of_two = k >= 1.0 && std::exp2(std::round(std::log2(k))) == k;
+  auto on_grid = [&](double o) { return std::abs(o * k - std::round(o * k)) < 1e-9; };
+  if ((diagonal || anti) && power_of_two && on_grid(offset[0]) && on_grid(offset[1])) level = std::max(level - 1, 0);
+  int max_level = 0;
+  while ((std::int64_t{2} << max_level) <= res) ++max_level;
+  return std::min(level, max_level);
+}
+
+at::Tensor box_mip(at::Tensor img, int levels) {
+  for (int l = 0; l < levels && img.size(2) >= 2 && img.size(3) >= 2; ++l) img = at::avg_pool2d(img, {2, 2});
+  return img;
+}
+
+at::Tensor sample_mipped(const at::Tensor& img, const std::vector<int>& levels, const at::Tensor& su,
+                         const at::Tensor& sv, bool bilinear) {
+  if (std::all_of(levels.begin(), levels.end(), [&](int l) { return l == levels[0]; }))
+    return sample_wrap(box_mip(img, levels[0]), su, sv, bilinear);
+  std::vector<at::Tensor> items;
+  for (std::size_t b = 0; b < levels.size(); ++b) {
+    auto item = [&](const at::Tensor& t) { return t.narrow(0, t.size(0) == 1 ? 0 : static_cast<std::int64_t>(b), 1); };
+    items.push_back(sample_wrap(box_mip(item(img), levels[b]), item(su), item(sv), bilinear));
+  }
+  return at::cat(items, 0);
+}
+
+std::pair<at::Tensor, at::Tensor> backward_gradient_wrap(const at::Tensor& img) {
+  const double W = static_cast<double>(img.size(3)), H = static_cast<double>(img.size(2));
+  return {(img - at::roll(img, {1}, {3})) * W, (img - at::roll(img, {1}, {2})) * H};
 }
 
 at::Tensor gaussian_blur(const at::Tensor& img, const at::Tensor& sigma) {
@@ -113,6 +153,23 @@ at::Tensor fft_filter(const at::Tensor& img, const at::Tensor& transfer) {
   const std::int64_t H = img.size(2), W = img.size(3);
   at::Tensor out = at::fft_irfft2(at::fft_rfft2(img) * transfer, std::vector<std::int64_t>{H, W});
   return out.scalar_type() == img.scalar_type() ? out : out.to(img.scalar_type());
+}
+
+at::Tensor box_blur(const at::Tensor& img, const at::Tensor& intensity) {
+  const std::int64_t H = img.size(2), W = img.size(3);
+  at::Tensor in = intensity.dim() == 0 ? intensity.view({1, 1}) : intensity.reshape({-1, 1});
+  const std::int64_t B = in.size(0);
+  // One axis of n pixels: the kernel over the wrapped offsets |k|, and its (real, even) Fourier transform.
+  auto axis = [&](std::int64_t n, bool half) {
+    at::Tensor i = at::clamp(in * (static_cast<double>(n) / 256.0), 0.5, static_cast<double>(n) / 2.0);
+    at::Tensor k = at::arange(n, img.options());
+    k = at::minimum(k, static_cast<double>(n) - k).view({1, n});
+    at::Tensor w = at::clamp(i + 0.5 - k, 0.0, 1.0);
+    w = w / w.sum(1, true);
+    return at::real(half ? at::fft_rfft(w, n, 1) : at::fft_fft(w, n, 1));
+  };
+  at::Tensor tx = axis(W, true).view({B, 1, 1, W / 2 + 1}), ty = axis(H, false).view({B, 1, H, 1});
+  return fft_filter(img, tx * ty);
 }
 
 at::Tensor line_blur(const at::Tensor& img, const at::Tensor& length, const at::Tensor& angle) {

@@ -20,8 +20,26 @@ std::pair<at::Tensor, at::Tensor> uv_grid(std::int64_t res, const at::TensorOpti
 /// bilinear (or nearest) with wrap-around. Differentiable in img, u and v.
 at::Tensor sample_wrap(const at::Tensor& img, const at::Tensor& u, const at::Tensor& v, bool bilinear = true);
 
+/// The mip level Substance samples from for the sampling matrix m = matrix22 (Transformation 2D's
+/// storage, column by column) and offset (as DiffMat measured it): the number of i = 0..11 with
+/// r >= 2^(i + 1/2), r the larger row norm; one less for an exact repeat (+-2^k times the identity or
+/// the anti-diagonal, with an offset on the 2^-k grid); at most log2 res.
+int auto_mip_level(const std::vector<double>& m, const std::vector<double>& offset, std::int64_t res);
+
+/// img halved `levels` times by 2 x 2 means (a mip pyramid level).
+at::Tensor box_mip(at::Tensor img, int levels);
+
+/// Samples mip level levels[b] of img's item b at (su, sv) (sample_wrap): all items at once when
+/// they share a level. Levels are discrete: no gradient flows through them.
+at::Tensor sample_mipped(const at::Tensor& img, const std::vector<int>& levels, const at::Tensor& su,
+                         const at::Tensor& sv, bool bilinear = true);
+
 /// Central-difference gradient in UV units (d/du, d/dv), wrapped. With sobel, smoothed across.
 std::pair<at::Tensor, at::Tensor> gradient_wrap(const at::Tensor& img, bool sobel = false);
+
+/// Backward-difference gradient in UV units (img[x] - img[x - 1]) R, wrapped: Substance's Warp and
+/// Normal read the slope this way (half a pixel behind the centre).
+std::pair<at::Tensor, at::Tensor> backward_gradient_wrap(const at::Tensor& img);
 
 /// Gaussian blur with standard deviation sigma (in UV units; shape B x 1 x 1 x 1 or scalar tensor),
 /// computed in the Fourier domain: exact wrap-around and the same result at every resolution.
@@ -63,6 +81,12 @@ std::pair<at::Tensor, at::Tensor> fft_freqs(std::int64_t h, std::int64_t w, cons
 /// Filters img (B x C x H x W) with a real, even transfer function sampled on the fft_freqs grid
 /// (broadcastable to B x 1 x H x W/2+1): an exact periodic convolution, the same at every resolution.
 at::Tensor fft_filter(const at::Tensor& img, const at::Tensor& transfer);
+
+/// Substance's Blur (atomic): a box of side 2 i pixels per axis, i = intensity R / 256 (intensity in
+/// pixels at 256 px, B x 1 x 1 x 1), its end pixels weighted by how much of them the box covers
+/// (clamp(i + 0.5 - |k|, 0, 1) / 2i); none below half a pixel. An exact periodic convolution
+/// (Fourier domain), differentiable in intensity.
+at::Tensor box_blur(const at::Tensor& img, const at::Tensor& intensity);
 
 /// Box (motion) blur along a direction: the average over a centred segment of `length` (UV) at
 /// `angle` (radians, +u towards +v), both B x 1 x 1 x 1. Computed in the Fourier domain (the

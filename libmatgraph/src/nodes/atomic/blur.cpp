@@ -11,12 +11,12 @@ NodeType make_blur() {
   t.name = "blur";
   t.category = "filter";
   t.doc =
-      "Gaussian blur with wrap-around; intensity is the blur radius (two standard deviations) in pixels "
-      "of a 256 px map, like Substance's other length parameters (the same fraction of the tile at every resolution).";
+      "Blur: a box of side 2 x intensity pixels at 256 px along each axis (its end pixels weighted by how much of "
+      "them it covers), wrapping around; the same fraction of the tile at every resolution.";
   t.inputs = {def::input("input1", SlotAccept::Any, "Image to blur.")};
   t.outputs = {def::output(OutputKindRule::FollowInputs, "Blurred image.")};
-  t.params = {def::real("intensity", 10.0, 0.0, 256.0, "Blur radius: two standard deviations, in pixels at 256 px.")};
-  t.kernel = [](NodeContext& c) { c.outputs = {ops::gaussian_blur(c.in(0), c.f4("intensity") / 512.0)}; };
+  t.params = {def::real("intensity", 10.0, 0.0, 256.0, "Half the side of the box, in pixels at 256 px.")};
+  t.kernel = [](NodeContext& c) { c.outputs = {ops::box_blur(c.in(0), c.f4("intensity"))}; };
   return t;
 }
 

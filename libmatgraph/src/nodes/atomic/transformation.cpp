@@ -8,31 +8,6 @@
 
 namespace matgraph::nodes::transformation {
 
-// The mip level Substance samples from (as DiffMat measured it): the number of i = 0..11 with
-// r >= 2^(i + 1/2), r the larger row norm of the sampling matrix; one less for an exact repeat
-// (+-2^k times the identity or the anti-diagonal, with an offset on the 2^-k grid); at most log2 R.
-int auto_mip_level(const std::vector<double>& m, const std::vector<double>& offset, std::int64_t res) {
-  const double r = std::max(std::hypot(m[0], m[2]), std::hypot(m[1], m[3]));
-  int level = 0;
-  for (int i = 0; i < 12; ++i)
-    if (r >= std::pow(2.0, i + 0.5)) ++level;
-  const double k = std::abs(m[0]) + std::abs(m[2]);
-  const bool diagonal = m[1] == 0.0 && m[2] == 0.0 && std::abs(m[0]) == std::abs(m[3]);
-  const bool anti = m[0] == 0.0 && m[3] == 0.0 && std::abs(m[1]) == std::abs(m[2]);
-  const bool power_of_two = k >= 1.0 && std::exp2(std::round(std::log2(k))) == k;
-  auto on_grid = [&](double o) { return std::abs(o * k - std::round(o * k)) < 1e-9; };
-  if ((diagonal || anti) && power_of_two && on_grid(offset[0]) && on_grid(offset[1])) level = std::max(level - 1, 0);
-  int max_level = 0;
-  while ((std::int64_t{2} << max_level) <= res) ++max_level;
-  return std::min(level, max_level);
-}
-
-// Halves the image `levels` times by 2 x 2 means (a mip pyramid level; the sizes stay powers of two).
-at::Tensor box_mip(at::Tensor img, int levels) {
-  for (int l = 0; l < levels && img.size(2) >= 2 && img.size(3) >= 2; ++l) img = at::avg_pool2d(img, {2, 2});
-  return img;
-}
-
 // The mip level each batch item samples from, as Substance does: from its matrix (auto) or
 // manualmiplevel (manual). Levels are discrete: no gradient flows through them.
 std::vector<int> mip_levels(NodeContext& c) {
@@ -44,22 +19,9 @@ std::vector<int> mip_levels(NodeContext& c) {
     const std::int64_t row = m.size(0) == 1 ? 0 : b;
     const double* mp = m[row].data_ptr<double>();
     const double* op = o[o.size(0) == 1 ? 0 : b].data_ptr<double>();
-    levels.push_back(auto_mip_level({mp, mp + 4}, {op, op + 2}, c.res));
+    levels.push_back(ops::auto_mip_level({mp, mp + 4}, {op, op + 2}, c.res));
   }
   return levels;
-}
-
-// Samples the mip levels of img at (su, sv): all items at once when they share a level.
-at::Tensor sample_mipped(const at::Tensor& img, const std::vector<int>& levels, const at::Tensor& su,
-                         const at::Tensor& sv, bool bilinear) {
-  if (std::all_of(levels.begin(), levels.end(), [&](int l) { return l == levels[0]; }))
-    return ops::sample_wrap(box_mip(img, levels[0]), su, sv, bilinear);
-  std::vector<at::Tensor> items;
-  for (std::size_t b = 0; b < levels.size(); ++b) {
-    auto item = [&](const at::Tensor& t) { return t.narrow(0, t.size(0) == 1 ? 0 : b, 1); };
-    items.push_back(ops::sample_wrap(box_mip(item(img), levels[b]), item(su), item(sv), bilinear));
-  }
-  return at::cat(items, 0);
 }
 
 NodeType make_transformation() {
@@ -95,7 +57,7 @@ NodeType make_transformation() {
     at::Tensor x = u - 0.5, y = v - 0.5;
     at::Tensor su = e(m, 0) * x + e(m, 2) * y + 0.5 + e(off, 0);
     at::Tensor sv = e(m, 1) * x + e(m, 3) * y + 0.5 + e(off, 1);
-    at::Tensor out = sample_mipped(img, mip_levels(c), su, sv, c.i("filtering") == 0);
+    at::Tensor out = ops::sample_mipped(img, mip_levels(c), su, sv, c.i("filtering") == 0);
     const std::int64_t tiling = c.i("tiling");
     if (tiling != 3) {
       at::Tensor inside = at::ones_like(su);

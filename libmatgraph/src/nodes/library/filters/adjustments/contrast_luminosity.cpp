@@ -14,18 +14,23 @@ NodeType make_contrast_luminosity(bool color) {
   t.name = color ? "contrast_luminosity" : "contrast_luminosity_grayscale";
   t.category = "adjustment";
   t.doc =
-      "Contrast around mid grey, then a brightness offset: out = (x - 0.5) s + 0.5 + Luminosity, with slope "
-      "s = 1 / (1 - Contrast) for positive and 1 + Contrast for negative Contrast; clamped to [0,1]" +
-      std::string(color ? " (alpha passes through)" : "") + ". Approximation of Substance's curve.";
+      "Substance's Levels inside: positive Contrast narrows the input range to [Contrast / 2, 1 - Contrast / 2], "
+      "negative Contrast narrows the output range to [|Contrast| / 2, 1 - |Contrast| / 2] (both around mid "
+      "grey); Luminosity then moves both output ends by its value, each clamped to [0,1], so that a negative "
+      "Luminosity darkens by scaling towards black and a positive one brightens towards white" +
+      std::string(color ? " (alpha passes through)" : "") + ".";
   t.inputs = {def::input("Source", color ? SlotAccept::Color : SlotAccept::Gray, "Image to adjust.")};
   t.outputs = {def::output(color ? OutputKindRule::Color : OutputKindRule::Gray, "Adjusted image.")};
   t.params = {def::real("Contrast", 0.0, -1.0, 1.0, "Contrast: positive steepens, negative flattens towards grey."),
               def::real("Luminosity", 0.0, -1.0, 1.0, "Brightness offset.")};
   t.kernel = [](NodeContext& c) {
-    at::Tensor k = c.f4("Contrast");
-    at::Tensor s = at::where(k >= 0, 1.0 / at::clamp(1.0 - k, 0.01, 1.0), 1.0 + k);
-    at::Tensor l = c.f4("Luminosity");
-    c.outputs = {on_rgb(c.in(0), [&](const at::Tensor& x) { return at::clamp((x - 0.5) * s + 0.5 + l, 0.0, 1.0); })};
+    at::Tensor k = c.f4("Contrast"), l = c.f4("Luminosity");
+    at::Tensor lo = at::clamp(k * 0.5, 0.0, 0.5), hi = at::maximum(at::clamp(1.0 - k * 0.5, 0.5, 1.0), lo + 1e-4);
+    at::Tensor half = at::clamp(k, -1e9, 0.0).abs() * 0.5;
+    at::Tensor out_lo = at::clamp(half + l, 0.0, 1.0), out_hi = at::clamp(l + 1.0 - half, 0.0, 1.0);
+    c.outputs = {on_rgb(c.in(0), [&](const at::Tensor& x) {
+      return at::clamp(ops::mix(out_lo, out_hi, at::clamp((x - lo) / (hi - lo), 0.0, 1.0)), 0.0, 1.0);
+    })};
   };
   return t;
 }

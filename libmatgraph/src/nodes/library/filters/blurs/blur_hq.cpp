@@ -2,25 +2,26 @@
 #include <cmath>
 
 #include "nodes/define.hpp"
-#include "nodes/library/filters/blurs/pixel_scale.hpp"
+#include "nodes/library/filters/blurs/blur_hq_passes.hpp"
 #include "nodes/ops.hpp"
 
 namespace matgraph::nodes::blur_hq {
 
-using namespace nodes::pixel_scale;
+using namespace nodes::blur_hq_passes;
 
 NodeType make_blur_hq(bool color) {
   NodeType t;
   t.name = color ? "blur_hq" : "blur_hq_grayscale";
   t.category = "filter";
   t.doc =
-      "High-quality blur with wrap-around; Intensity is the blur radius (about two standard deviations) in pixels "
-      "of a 256 px map. Approximation: an exact Gaussian where Substance sums directional blurs.";
+      "Substance's Blur HQ: four directional box blurs one after the other (0, 1/8, 1/4 and 7/8 of a turn), each "
+      "over a segment of half-length 0.66 x Intensity pixels at 256 px; high Quality averages them with four more "
+      "at the sixteenths between. Wraps around.";
   t.inputs = {def::input("Source", color ? SlotAccept::Color : SlotAccept::Gray, "Image to blur.")};
   t.outputs = {def::output(color ? OutputKindRule::Color : OutputKindRule::Gray, "Blurred image.")};
-  t.params = {def::real("Intensity", 10.0, 0.0, 128.0, "Blur radius in pixels at 256 px."),
-              def::choice("Quality", {"low", "high"}, 0, "Accepted for compatibility: the blur is always exact.")};
-  t.kernel = [](NodeContext& c) { c.outputs = {ops::gaussian_blur(c.in(0), px256(c.f4("Intensity")) * 0.5)}; };
+  t.params = {def::real("Intensity", 10.0, 0.0, 128.0, "Blur reach in pixels at 256 px."),
+              def::choice("Quality", {"low", "high"}, 0, "high: eight directions instead of four, rounder.")};
+  t.kernel = [](NodeContext& c) { c.outputs = {blur_hq_filter(c.in(0), c.f4("Intensity"), c.i("Quality") == 1)}; };
   return t;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
-// Shared by the node files `ambient_occlusion_2.cpp`, `curvature.cpp`, `curvature_smooth.cpp`, `hbao.cpp`,
-// `normal_blend.cpp`, `normal_color.cpp`, `normal_combine.cpp`, `normal_normalise.cpp`, `normal_to_height.cpp`
-// (internal to the nodes area).
+// Shared by the node files `curvature.cpp`, `curvature_smooth.cpp`, `hbao.cpp`, `normal_blend.cpp`,
+// `normal_color.cpp`, `normal_combine.cpp`, `normal_normalise.cpp`, `normal_to_height.cpp` (internal to the nodes
+// area).
 
 #include <array>
 #include <cmath>

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "nodes/define.hpp"
+#include "nodes/library/filters/blurs/blur_hq_passes.hpp"
 #include "nodes/library/filters/tiling/tile_common.hpp"
 #include "nodes/ops.hpp"
 
@@ -9,38 +10,63 @@ namespace matgraph::nodes::make_it_tile_photo_grayscale {
 
 using namespace nodes::tile_common;
 
+// Substance's Levels with the midtone at 0.5: (clamp(x, lo, hi) - lo) / (hi - lo), the span at least 1e-4.
+at::Tensor ramp(const at::Tensor& x, const at::Tensor& lo, const at::Tensor& hi) {
+  at::Tensor l = at::clamp(lo, 0.0, 1.0), h = at::maximum(at::clamp(hi, 0.0, 1.0), l + 1e-4);
+  return (at::minimum(at::maximum(x, l), h) - l) / (h - l);
+}
+
 NodeType make_photo() {
   NodeType t;
   t.name = "make_it_tile_photo_grayscale";
   t.category = "filter";
   t.doc =
-      "Blends the image with copies of itself shifted by half a tile, horizontally then vertically, through soft "
-      "bands around the tile's edges (Mask_Size: band width, Mask_Precision: hardness, Mask_Warping: wavy band "
-      "outline, percent). Approximation: Substance hides seams of a non-tiling photo; here the input tiles already.";
+      "Hides the seams of a photograph that does not tile, as Substance's graph does: a cross through the tile's "
+      "centre (a band of half-width about sqrt(Mask_Size) around v = 0.5 and another around u = 0.5, whose "
+      "profile 1 - (2t - 1)^2 is remapped from 1 - Mask_Size to 1 - Mask_Size x Mask_Precision; each band's outline "
+      "is warped along its own axis by the input blurred by 2.75 px at 256 px, Mask_Warping px at 256 px) selects "
+      "the input, the rest takes the input shifted by half a tile diagonally; the result is shifted by half a tile "
+      "(so the cross lands on the tile's border, where the seams were) and two round patches of radius 1/8 at the "
+      "borders' midpoints, their outlines warped by the input's slope, take it shifted by a quarter tile.";
   t.inputs = {def::input("Source", SlotAccept::Gray, "Grayscale image.")};
-  t.outputs = {def::output(OutputKindRule::Gray, "Blended image.")};
-  t.params = {def::real("Mask_Size_H", 0.5, 0.0, 1.0, "Width of the horizontal blend band (1: the whole tile)."),
-              def::real("Mask_Size_V", 0.5, 0.0, 1.0, "Width of the vertical blend band."),
-              def::real("Mask_Precision_H", 0.5, 0.0, 1.0, "Hardness of the horizontal band's edge."),
-              def::real("Mask_Precision_V", 0.5, 0.0, 1.0, "Hardness of the vertical band's edge."),
-              def::real("Mask_Warping_H", 0.0, -100.0, 100.0, "Waviness of the horizontal band's edge, percent."),
-              def::real("Mask_Warping_V", 0.0, -100.0, 100.0, "Waviness of the vertical band's edge, percent.")};
+  t.outputs = {def::output(OutputKindRule::Gray, "The image, tiling.")};
+  t.params = {
+      def::real("Mask_Size_H", 0.1, 0.0, 1.0,
+                "Height of the horizontal band (across the tile) that covers the top and bottom seam."),
+      def::real("Mask_Size_V", 0.1, 0.0, 1.0, "Width of the vertical band that covers the left and right seam."),
+      def::real("Mask_Precision_H", 0.5, 0.0, 1.0, "Hardness of the horizontal band's edge (1: hard)."),
+      def::real("Mask_Precision_V", 0.5, 0.0, 1.0, "Hardness of the vertical band's edge."),
+      def::real("Mask_Warping_H", 0.0, -100.0, 100.0,
+                "Waviness of the horizontal band's outline, following the image: pixels at 256 px."),
+      def::real("Mask_Warping_V", 0.0, -100.0, 100.0, "Waviness of the vertical band's outline.")};
   t.kernel = [](NodeContext& c) {
     at::Tensor x = c.in(0);
-    auto [u, v] = ops::uv_grid(c.res, c.options());
-    // Band mask around the edge at coordinate 0 of `a` (distance to the edge 0..0.5), its edge waved along `b`.
-    auto band = [&](const at::Tensor& a, const at::Tensor& b, const std::string& sfx) {
-      at::Tensor edge = at::abs(a - 0.5) * 2.0;  // 1 at the tile edge, 0 in the middle
-      at::Tensor wave = c.f4("Mask_Warping_" + sfx) / 100.0 * 0.15 *
-                        (at::sin(2.0 * kPi * 2.0 * b) * 0.6 + at::sin(2.0 * kPi * 5.0 * b + 1.3) * 0.4);
-      at::Tensor size = c.f4("Mask_Size_" + sfx);
-      at::Tensor soft = (1.0 - 0.98 * at::clamp(c.f4("Mask_Precision_" + sfx), 0.0, 1.0)) * 0.5;
-      return at::clamp((edge - (1.0 - size) + wave) / soft + 0.5, 0.0, 1.0);
+    const std::int64_t R = c.res, half = R / 2, quarter = R / 4;
+    auto [u, v] = ops::uv_grid(R, c.options());
+    at::Tensor au = at::abs(u * 2.0 - 1.0), av = at::abs(v * 2.0 - 1.0);
+    at::Tensor pyramid = at::clamp((1.0 - at::maximum(au, av)) * 7.39, -1e9, 1.0);
+    at::Tensor drive = blur_hq_passes::blur_hq_filter(x, at::full({}, 2.75, c.options()));
+    // Directional Warp: in(p + k drive(p) (cos a, sin a)), k = intensity / 256.
+    auto dwarp = [&](const at::Tensor& img, const at::Tensor& intensity, double turns) {
+      at::Tensor k = intensity / 256.0 * drive;
+      return ops::sample_wrap(img, u + k * std::cos(2.0 * kPi * turns), v + k * std::sin(2.0 * kPi * turns));
     };
-    const std::int64_t h = c.res / 2;
-    at::Tensor y = ops::mix(x, at::roll(x, {h}, {3}), band(u, v, "H"));
-    y = ops::mix(y, at::roll(y, {h}, {2}), band(v, u, "V"));
-    c.outputs = {y};
+    auto band = [&](const at::Tensor& a, const std::string& sfx, double turns) {
+      at::Tensor size = c.f4("Mask_Size_" + sfx), precision = c.f4("Mask_Precision_" + sfx);
+      at::Tensor g = ramp(1.0 - a * a, 1.0 - size, 1.0 - size * precision).expand({c.batch, 1, R, R});
+      at::Tensor w = c.f4("Mask_Warping_" + sfx);
+      return dwarp(dwarp(g, w, turns), w, -turns);
+    };
+    at::Tensor cross = at::clamp(pyramid * at::maximum(band(av, "H", 0.25), band(au, "V", 0.0)), 0.0, 1.0);
+    // Patches at the borders' midpoints (0.5, 0) and (0, 0.5), warped by the slope (Warp, intensity 0.24).
+    at::Tensor bump = at::clamp(1.0 - 16.0 * au * au - 16.0 * av * av, 0.0, 1e9);
+    at::Tensor patches = at::roll(bump, {half}, {2}) + at::roll(bump, {half}, {3});
+    auto [gu, gv] = ops::backward_gradient_wrap(drive);
+    patches = ops::sample_wrap(patches.expand({drive.size(0), 1, R, R}), u + 0.24 / 256.0 * gu, v + 0.24 / 256.0 * gv);
+    at::Tensor diagonal = at::roll(x, {half, half}, {2, 3});
+    at::Tensor img = ops::mix(diagonal, x, cross);
+    at::Tensor back = at::roll(img, {half, half}, {2, 3}), front = at::roll(img, {-quarter, -quarter}, {2, 3});
+    c.outputs = {ops::mix(back, front, patches)};
   };
   return t;
 }

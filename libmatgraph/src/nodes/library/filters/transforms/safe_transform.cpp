@@ -1,21 +1,39 @@
 // `safe_transform_grayscale`, `safe_transform`: Substance library, filters / transforms.
 #include <cmath>
+#include <vector>
 
 #include "nodes/define.hpp"
-#include "nodes/library/filters/blurs/pixel_scale.hpp"
 #include "nodes/ops.hpp"
 
 namespace matgraph::nodes::safe_transform {
 
-using namespace nodes::pixel_scale;
+constexpr double kTwoPi = 2.0 * M_PI;
 
-// Samples img at n R(-theta) (p - 0.5) + 0.5 + o: Transformation 2D with the matrix
-// n [cos, -sin, sin, cos] and the offset o (src/nodes/atomic/transformation.cpp's convention).
-at::Tensor sample_turned(const at::Tensor& img, const at::Tensor& n, const at::Tensor& theta, const at::Tensor& ox,
-                         const at::Tensor& oy, std::int64_t res) {
+// Samples mip level levels[b] of img at n R(-theta) (p - 0.5) + 0.5 + o: Transformation 2D with the
+// matrix n [cos, -sin, sin, cos] and the offset o (src/nodes/atomic/transformation.cpp's convention).
+at::Tensor sample_turned(const at::Tensor& img, const std::vector<int>& levels, const at::Tensor& n,
+                         const at::Tensor& theta, const at::Tensor& ox, const at::Tensor& oy, std::int64_t res) {
   auto [u, v] = ops::uv_grid(res, img.options());
   at::Tensor x = u - 0.5, y = v - 0.5, cs = n * at::cos(theta), sn = n * at::sin(theta);
-  return ops::sample_wrap(img, cs * x + sn * y + 0.5 + ox, cs * y - sn * x + 0.5 + oy);
+  return ops::sample_mipped(img, levels, cs * x + sn * y + 0.5 + ox, cs * y - sn * x + 0.5 + oy);
+}
+
+// The mip level of each batch item: Transformation 2D's automatic rule for the node's matrix and offset,
+// or mipmaplevel (manual).
+std::vector<int> mip_levels(NodeContext& c, const at::Tensor& n, const at::Tensor& theta, const at::Tensor& ox,
+                            const at::Tensor& oy) {
+  if (c.i("mipmapmode") == 1) return std::vector<int>(c.batch, static_cast<int>(c.i("mipmaplevel")));
+  auto item = [&](const at::Tensor& t, std::int64_t b) {
+    at::Tensor d = t.detach().to(at::kDouble).reshape({-1});
+    return d[d.size(0) == 1 ? 0 : b].item<double>();
+  };
+  std::vector<int> levels;
+  for (std::int64_t b = 0; b < c.batch; ++b) {
+    const double k = item(n, b), a = item(theta, b);
+    const double cs = k * std::cos(a), sn = k * std::sin(a);
+    levels.push_back(ops::auto_mip_level({cs, -sn, sn, cs}, {item(ox, b), item(oy, b)}, c.res));
+  }
+  return levels;
 }
 
 NodeType make_safe_transform(bool color) {
@@ -28,7 +46,8 @@ NodeType make_safe_transform(bool color) {
       "tile count adds half a tile to the offset, so the repeats start at the tile corner. With tile_safe_rotation "
       "the rotation is snapped down to eighths of a turn and n becomes tile (cos r + sin r), r the angle within "
       "its quarter turn, so that the matrix is integral (45 degrees scale by sqrt 2); the snapped rotation has no "
-      "gradient. Approximation: the offset is not snapped to whole pixels as Substance does (under 1 px, and "
+      "gradient. The input is sampled from the mip level Transformation 2D picks for that matrix. Approximation: "
+      "the offset is not snapped to whole pixels as Substance does (under 1 px, and "
       "kept differentiable); offset_mode random adds a seeded offset drawn by matgraph, not Substance's.";
   t.inputs = {def::input("input", color ? SlotAccept::Color : SlotAccept::Gray, "Image to transform.")};
   t.outputs = {def::output(color ? OutputKindRule::Color : OutputKindRule::Gray, "Transformed image.")};
@@ -39,9 +58,9 @@ NodeType make_safe_transform(bool color) {
       def::choice("offset_mode", {"manual", "random"}, 0, "random adds a seeded random offset to `offset`."),
       def::real("rotation", 0.0, -4.0, 4.0, "Rotation in turns."),
       def::choice("mipmapmode", {"auto", "manual"}, 0,
-                  "auto: prefilter the input by the tiling factor; manual: by mipmaplevel."),
+                  "auto: sample the mip level Transformation 2D would for this matrix; manual: mipmaplevel."),
       def::integer("mipmaplevel", 0, 0, 12,
-                   "manual mipmapmode: blur the input as mip level N would (2^N pixels at 512 px)."),
+                   "manual mipmapmode: sample mip level N (the input halved N times by 2 x 2 means)."),
       def::randomseed()};
   t.uses_seed = true;
   t.kernel = [](NodeContext& c) {
@@ -54,15 +73,6 @@ NodeType make_safe_transform(bool color) {
       at::Tensor r = at::fmod(at::abs(angle), 0.25) * kTwoPi;
       n = n * (at::cos(r) + at::sin(r));
     }
-    at::Tensor img = c.in(0);
-    double sigma = 0.0;
-    const double n_max = safe ? n.max().item<double>() : static_cast<double>(tile);  // discrete: no gradient
-    if (c.i("mipmapmode") == 1) {
-      sigma = 0.5 * (std::pow(2.0, static_cast<double>(c.i("mipmaplevel"))) - 1.0) / 512.0;
-    } else if (n_max > 1.5) {
-      sigma = 0.5 * (n_max - 1.0) / static_cast<double>(c.res);
-    }
-    if (sigma > 0) img = ops::gaussian_blur(img, at::full({c.batch, 1, 1, 1}, sigma, c.options()));
     at::Tensor off = c.f("offset");
     const double corner = tile % 2 == 0 ? 0.5 : 0.0;
     at::Tensor ox = off.select(1, 0).view({c.batch, 1, 1, 1}) + corner;
@@ -72,7 +82,8 @@ NodeType make_safe_transform(bool color) {
       ox = ox + rnd.select(1, 0).view({1, 1, 1, 1});
       oy = oy + rnd.select(1, 1).view({1, 1, 1, 1});
     }
-    c.outputs = {sample_turned(img, n, angle * kTwoPi, ox, oy, c.res)};
+    at::Tensor theta = angle * kTwoPi;
+    c.outputs = {sample_turned(c.in(0), mip_levels(c, n, theta, ox, oy), n, theta, ox, oy, c.res)};
   };
   return t;
 }

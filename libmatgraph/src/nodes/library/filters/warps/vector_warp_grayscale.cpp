@@ -2,29 +2,33 @@
 #include <cmath>
 
 #include "nodes/define.hpp"
-#include "nodes/library/filters/warps/vector_decode.hpp"
 #include "nodes/ops.hpp"
 
 namespace matgraph::nodes::vector_warp_grayscale {
 
-using namespace nodes::vector_decode;
+// Decodes a vector map (R, G in [0,1] -> [-1,1]); OpenGL maps flip green.
+std::pair<at::Tensor, at::Tensor> decode_vectors(const at::Tensor& m, bool opengl) {
+  at::Tensor du = m.narrow(1, 0, 1) * 2.0 - 1.0;
+  at::Tensor dv = m.narrow(1, 1, 1) * 2.0 - 1.0;
+  return {du, opengl ? -dv : dv};
+}
 
 NodeType make_vector_warp() {
   NodeType t;
   t.name = "vector_warp_grayscale";
   t.category = "filter";
   t.doc =
-      "Displaces the input by a vector map: out(x) = in(x + intensity (2 RG - 1)) in UV (green flipped for OpenGL "
-      "maps).";
+      "Displaces the input by a vector map, as Substance does: with w = 2 RG - 1 (green flipped for OpenGL maps), "
+      "out(x) = in(x + intensity |w| w) in UV, so short vectors move much less than long ones.";
   t.inputs = {def::input("input", SlotAccept::Gray, "Image to warp."),
               def::input("vector_map", SlotAccept::Color, "Vector map: red = u, green = v, 0.5 = no motion.")};
   t.outputs = {def::output(OutputKindRule::Gray, "Warped image.")};
-  t.params = {def::real("intensity", 1.0, 0.0, 16.0, "Displacement (UV) of a full-scale vector."),
+  t.params = {def::real("intensity", 1.0, 0.0, 16.0, "Displacement (UV) of a unit vector."),
               def::choice("vector_format", {"directx", "opengl"}, 0, "Convention of the vector map's green channel.")};
   t.kernel = [](NodeContext& c) {
     auto [du, dv] = decode_vectors(c.in(1), c.i("vector_format") == 1);
     auto [u, v] = ops::uv_grid(c.res, c.options());
-    at::Tensor k = c.f4("intensity");
+    at::Tensor k = c.f4("intensity") * at::sqrt(du * du + dv * dv + 1e-20);
     c.outputs = {ops::sample_wrap(c.in(0), u + du * k, v + dv * k)};
   };
   return t;

@@ -17,8 +17,11 @@ using mgtest::gray;
 using mgtest::Rig;
 
 TEST_CASE("contrast_luminosity, convert_to_srgb and replace_color follow their formulas", "[nodes][filters]") {
+  // Luminosity moves the output range's ends, each clamped: 0.2 maps [0,1] to [0.2, 1], -0.2 to [0, 0.8].
   CHECK(on_gray("contrast_luminosity_grayscale", 0.5, "Source", {{"Luminosity", ParamValue::real(0.2)}}) ==
-        Approx(0.7).margin(1e-6));
+        Approx(0.6).margin(1e-6));
+  CHECK(on_gray("contrast_luminosity_grayscale", 0.5, "Source", {{"Luminosity", ParamValue::real(-0.2)}}) ==
+        Approx(0.4).margin(1e-6));
   CHECK(on_gray("contrast_luminosity_grayscale", 0.6, "Source", {{"Contrast", ParamValue::real(0.5)}}) ==
         Approx(0.7).margin(1e-6));
   CHECK(on_gray("contrast_luminosity_grayscale", 0.6, "Source", {{"Contrast", ParamValue::real(-0.5)}}) ==

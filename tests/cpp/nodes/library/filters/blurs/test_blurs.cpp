@@ -3,6 +3,8 @@
 
 #include <cctype>
 #include <cmath>
+#include <initializer_list>
+#include <string>
 
 #include "node_helpers.hpp"
 #include "support.hpp"
@@ -39,6 +41,48 @@ TEST_CASE("blurs keep the mean and smooth, highpass centres on grey", "[nodes][f
     }
   }
   CHECK(on_gray("highpass_grayscale", 0.8, "Source") == Approx(0.5).margin(1e-5));
+}
+
+TEST_CASE("blur_hq is four directional blurs in a row; highpass subtracts the box blur", "[nodes][filters]") {
+  for (int quality : {0, 1}) {
+    INFO("quality " << quality);
+    Rig r;
+    noise(r, "n", 8);
+    Node& x = r.add("x", "blur_hq_grayscale");
+    x.params["Intensity"] = ParamValue::real(12.0);
+    x.params["Quality"] = ParamValue::choice(quality);
+    r.link("n", "x", "Source");
+    // Directional Blur's intensity is the half-length of its segment: 0.66 x 12 pixels at 256 px.
+    auto chain = [&](const std::string& id, std::initializer_list<double> turns) {
+      std::string last = "n";
+      int k = 0;
+      for (double a : turns) {
+        const std::string name = id + std::to_string(k++);
+        Node& d = r.add(name, "dirmotionblur");
+        d.params["intensity"] = ParamValue::real(0.66 * 12.0);
+        d.params["mblurangle"] = ParamValue::real(a);
+        r.link(last, name, "input1");
+        last = name;
+      }
+      return last;
+    };
+    const std::string a = chain("a", {0.0, 0.125, 0.25, 0.875}), b = chain("b", {0.0625, 0.4375, 0.1875, 0.3125});
+    Node& h = r.add("h", "highpass_grayscale");
+    h.params["Radius"] = ParamValue::real(5.0);
+    r.link("n", "h", "Source");
+    Node& bl = r.add("bl", "blur");
+    bl.params["intensity"] = ParamValue::real(5.0);
+    r.link("n", "bl", "input1");
+    seal(r.g);
+    Evaluator ev(r.g);
+    EvalOptions o;
+    o.resolution = 64;
+    auto all = ev.evaluate_all(o);
+    at::Tensor want = quality == 0 ? all.at(a + ":output") : (all.at(a + ":output") + all.at(b + ":output")) * 0.5;
+    CHECK((all.at("x:output") - want).abs().max().item<double>() < 1e-5);
+    at::Tensor hp = at::clamp(all.at("n:output") - all.at("bl:output") + 0.5, 0.0, 1.0);
+    CHECK((all.at("h:output") - hp).abs().max().item<double>() < 1e-5);
+  }
 }
 
 }  // namespace mgtest::nodes_blurs

@@ -3,6 +3,9 @@
 
 #include <cctype>
 #include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "support.hpp"
 
@@ -37,6 +40,51 @@ TEST_CASE("non_uniform_blur: black Effect leaves the image, white blurs it keepi
   auto [in1, out1] = run(1.0);
   CHECK(avg(out1) == Approx(avg(in1)).margin(1e-5));
   CHECK(out1.std().item<double>() < 0.8 * in1.std().item<double>());
+}
+
+TEST_CASE("non_uniform_blur averages the image with copies moved to the points of its ellipse", "[nodes][filters]") {
+  // One pass (Samples 1) turned by a full turn: blade i of B sits at angle 2 pi i / B on the ellipse
+  // (cos t, (1 - Anisotropy) sin t) along Angle, its back half (cos t < 0) pulled in by Asymmetry; a white Effect
+  // moves a copy by Intensity / 256 UV: Directional Warp with the same intensity moves it the same.
+  struct Case {
+    int blades;
+    double anisotropy, asymmetry, angle;
+    std::vector<double> weights;  // of the input, of the copy moved by -Intensity and of the one moved by +Intensity
+  };
+  for (const Case& k : {Case{2, 0.0, 0.0, 0.0, {1, 1, 1}}, Case{4, 1.0, 0.0, 0.0, {3, 1, 1}},
+                        Case{4, 1.0, 1.0, 0.0, {4, 0, 1}}, Case{2, 0.0, 0.0, 0.25, {1, 1, 1}}}) {
+    INFO("blades " << k.blades << ", anisotropy " << k.anisotropy << ", asymmetry " << k.asymmetry << ", angle "
+                   << k.angle);
+    Rig r;
+    noise(r, "n", 8);
+    gray(r, "white", 1.0);
+    for (const auto& [id, sign] : {std::pair<std::string, double>{"minus", -1.0}, {"plus", 1.0}}) {
+      Node& d = r.add(id, "directionalwarp");
+      d.params["intensity"] = ParamValue::real(sign * 20.0);
+      d.params["warpangle"] = ParamValue::real(k.angle);
+      r.link("n", id, "input1");
+      r.link("white", id, "inputintensity");
+    }
+    Node& x = r.add("x", "non_uniform_blur_grayscale");
+    x.params["Intensity"] = ParamValue::real(20.0);
+    x.params["Samples"] = ParamValue::integer(1);
+    x.params["Blades"] = ParamValue::integer(k.blades);
+    x.params["Anisotropy"] = ParamValue::real(k.anisotropy);
+    x.params["Asymmetry"] = ParamValue::real(k.asymmetry);
+    x.params["Angle"] = ParamValue::real(k.angle);
+    r.link("n", "x", "Source");
+    r.link("white", "x", "Effect");
+    seal(r.g);
+    Evaluator ev(r.g);
+    EvalOptions o;
+    o.resolution = 64;
+    auto all = ev.evaluate_all(o);
+    const double total = k.weights[0] + k.weights[1] + k.weights[2];
+    at::Tensor want = (all.at("n:output") * k.weights[0] + all.at("minus:output") * k.weights[1] +
+                       all.at("plus:output") * k.weights[2]) /
+                      total;
+    CHECK((all.at("x:output") - want).abs().max().item<double>() < 1e-5);
+  }
 }
 
 }  // namespace mgtest::nodes_non_uniform_blur_grayscale

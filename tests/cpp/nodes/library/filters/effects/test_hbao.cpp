@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <functional>
+#include <vector>
 
 #include "node_helpers.hpp"
 #include "support.hpp"
@@ -50,6 +51,29 @@ TEST_CASE("hbao and ambient_occlusion_2: flat is open, a pit is occluded, deeper
     CHECK(corr(deep, height) > 0.3);
     CHECK(avg(deep) < avg(shallow));
   }
+}
+
+TEST_CASE("ambient_occlusion_2 follows Substance's construction on a flat height", "[nodes][normals_noises]") {
+  // Flat: the blurred inverse plus the height is 1, remapped from 0.5: 1; no slope: the occlusion stays 1. Its
+  // blurred bands are 1 too: the fine band is add/sub(1 - 1 over 1, opacity 0.5) = 0.5, the middle one likewise,
+  // then the coarse band (1) over the middle at opacity e1 + 0.5 and the result over the fine at e2 + 0.5.
+  auto flat = [](std::vector<double> eq, std::vector<double> lv) {
+    Rig r(32);
+    gray(r, "h", 0.3);
+    Node& x = r.add("x", "ambient_occlusion_2");
+    x.params["equalizer"] = ParamValue::vec(std::move(eq));
+    x.params["levels"] = ParamValue::vec(std::move(lv));
+    r.g.connect("h", "output", "x", "Source");
+    return avg(r.run("x", "ambient_occlusion"));
+  };
+  CHECK(flat({0, 0, 0}, {0, 0.5, 1}) == Approx(1.0).margin(1e-5));
+  // e1 = -0.5: the middle band stays 0.5; over the fine band (0.5) at opacity 0.5: 0.5.
+  CHECK(flat({0, -0.5, 0}, {0, 0.5, 1}) == Approx(0.5).margin(1e-5));
+  // e1 = -0.25: the middle band 0.75, over the fine band at opacity 0.5: 0.75.
+  CHECK(flat({0, -0.25, 0}, {0, 0.5, 1}) == Approx(0.75).margin(1e-5));
+  // levels: low 0.2, high 0.7 maps 0.5 to 0.6; mid 0.75 gives the gamma 1 + 8 x 0.5 = 5: 0.5^5.
+  CHECK(flat({0, -0.5, 0}, {0.2, 0.5, 0.7}) == Approx(0.6).margin(1e-5));
+  CHECK(flat({0, -0.5, 0}, {0.0, 0.75, 1.0}) == Approx(std::pow(0.5, 5.0)).margin(1e-5));
 }
 
 }  // namespace mgtest::nodes_hbao

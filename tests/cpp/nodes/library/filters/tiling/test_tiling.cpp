@@ -17,8 +17,7 @@ using mgtest::noise;
 using mgtest::Rig;
 using mgtest::seal;
 
-TEST_CASE("make_it_tile: patches keep the range and the seed moves them, photo blends half-shifted copies",
-          "[nodes][filters]") {
+TEST_CASE("make_it_tile_patch keeps the range and the seed moves the patches", "[nodes][filters]") {
   auto patch = [](int seed, double disorder) {
     Rig r;
     noise(r, "n", 4);
@@ -36,27 +35,74 @@ TEST_CASE("make_it_tile: patches keep the range and the seed moves them, photo b
   CHECK(avg(a) == Approx(avg(b)).margin(0.05));
   // A flat source stays flat.
   CHECK(on_gray("make_it_tile_patch_grayscale", 0.4, "Source") == Approx(0.4).margin(1e-5));
-  // Photo: with no band (size 0, hard edge) the image is unchanged; a full band is the image shifted by half.
-  auto photo = [](double size) {
-    Rig r;
-    noise(r, "n", 4);
-    Node& x = r.add("x", "make_it_tile_photo_grayscale");
-    for (const char* s : {"H", "V"}) {
-      x.params[std::string("Mask_Size_") + s] = ParamValue::real(size);
-      x.params[std::string("Mask_Precision_") + s] = ParamValue::real(1.0);
-    }
-    r.link("n", "x", "Source");
-    seal(r.g);
-    Evaluator ev(r.g);
-    EvalOptions o;
-    o.resolution = 64;
-    auto all = ev.evaluate_all(o);
-    return std::make_pair(all.at("n:output"), all.at("x:output"));
+}
+
+// make_it_tile_photo on a noise at 64 px: the input and the output.
+std::pair<at::Tensor, at::Tensor> photo(const std::function<void(Node&)>& set = {}) {
+  Rig r;
+  noise(r, "n", 4);
+  Node& x = r.add("x", "make_it_tile_photo_grayscale");
+  if (set) set(x);
+  r.link("n", "x", "Source");
+  seal(r.g);
+  Evaluator ev(r.g);
+  EvalOptions o;
+  o.resolution = 64;
+  auto all = ev.evaluate_all(o);
+  return {all.at("n:output")[0][0], all.at("x:output")[0][0]};
+}
+
+// Distance (UV, wrapped) from pixel (row, col) at 64 px to the patch centres (0.5, 0) and (0, 0.5).
+double patch_distance(int row, int col) {
+  auto d = [](double a, double b) {
+    const double x = std::abs(a - b);
+    return std::min(x, 1.0 - x);
   };
-  auto [in0, out0] = photo(0.0);
-  CHECK((in0 - out0).abs().max().item<double>() < 1e-5);
-  auto [in1, out1] = photo(1.0);
-  CHECK((at::roll(in1, {32, 32}, {2, 3}) - out1).abs().max().item<double>() < 1e-5);
+  const double u = (col + 0.5) / 64.0, v = (row + 0.5) / 64.0;
+  return std::min(std::hypot(d(u, 0.5), d(v, 0.0)), std::hypot(d(u, 0.0), d(v, 0.5)));
+}
+
+TEST_CASE("make_it_tile_photo covers the border with the tile's middle", "[nodes][filters]") {
+  CHECK(on_gray("make_it_tile_photo_grayscale", 0.4, "Source") == Approx(0.4).margin(1e-5));  // flat stays flat
+  // Defaults: bands of 1 - (2t - 1)^2 from 0.9 to 0.95, i.e. |2t - 1| < 0.316 (t in 0.342..0.658) is in the cross.
+  auto [in, out] = photo();
+  auto cross = [](int i) { return std::abs(2.0 * (i + 0.5) / 64.0 - 1.0) < 0.34; };
+  int middle = 0, border = 0;
+  for (int row = 0; row < 64; ++row)
+    for (int col = 0; col < 64; ++col) {
+      if (patch_distance(row, col) < 0.16) continue;         // the patches (radius 1/8, warped a little)
+      const int r2 = (row + 32) % 64, c2 = (col + 32) % 64;  // where the output's pixel comes from, shifted
+      INFO("pixel " << row << ", " << col);
+      if (!cross(r2) && !cross(c2)) {
+        // Outside the cross: the half shift twice, i.e. the input itself.
+        CHECK(out[row][col].item<double>() == Approx(in[row][col].item<double>()).margin(1e-5));
+        ++middle;
+      }
+      if (c2 == 32 && std::abs(2.0 * (r2 + 0.5) / 64.0 - 1.0) < 0.8) {
+        // On the left border (column 0): the input's middle column, from half a tile down.
+        CHECK(out[row][col].item<double>() == Approx(in[r2][c2].item<double>()).margin(1e-5));
+        ++border;
+      }
+    }
+  CHECK(middle > 1000);
+  CHECK(border > 30);
+  // The patch at the top border's midpoint (row 0, column 32) takes the image a quarter tile up and left:
+  // there the image is the input shifted by half a tile, so the input at (48, 16), weighted by the bump.
+  const double bump = 1.0 - 32.0 / 4096.0;
+  CHECK(out[0][32].item<double>() ==
+        Approx(bump * in[48][16].item<double>() + (1 - bump) * in[0][32].item<double>()).margin(0.01));
+  // Without bands (Mask_Size 0) only the patches change the image.
+  auto [in0, out0] = photo([](Node& x) {
+    x.params["Mask_Size_H"] = ParamValue::real(0.0);
+    x.params["Mask_Size_V"] = ParamValue::real(0.0);
+  });
+  for (int row = 0; row < 64; ++row)
+    for (int col = 0; col < 64; ++col)
+      if (patch_distance(row, col) > 0.16)
+        CHECK(out0[row][col].item<double>() == Approx(in0[row][col].item<double>()).margin(1e-5));
+  // Mask_Warping bends the bands' outlines: the output changes, but only near them.
+  auto [inw, outw] = photo([](Node& x) { x.params["Mask_Warping_H"] = ParamValue::real(60.0); });
+  CHECK((outw - out).abs().max().item<double>() > 0.01);
 }
 
 }  // namespace mgtest::nodes_tiling

@@ -5,6 +5,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <vector>
 
 #include "node_helpers.hpp"
 #include "support.hpp"
@@ -81,6 +82,40 @@ TEST_CASE("safe_transform: Transformation 2D's convention, the even-tile corner 
     const double a = 0.1 * 2.0 * M_PI;
     check_ramp_samples(ramp_through(1, 0.1, false),
                        [a](double u, double v) { return (std::cos(a) * (u - 0.5) + std::sin(a) * (v - 0.5) + 0.5); });
+  }
+}
+
+TEST_CASE("safe_transform samples the mip level Transformation 2D picks for its matrix", "[nodes][filters]") {
+  // tile 8 at 64 px: rows of norm 8 give level 3, one less for an exact repeat (8 I with the even-tile corner
+  // offset 0.5 on the 1/8 grid): level 2. tile 3 rotated an eighth (snapped): the matrix 3 [1 -1; 1 1], norm
+  // 4.24, level 3. Both equal Transformation 2D with that matrix and offset.
+  struct Case {
+    int tile;
+    double rotation;
+    std::vector<double> matrix, offset;
+  };
+  for (const Case& k : {Case{8, 0.0, {8, 0, 0, 8}, {0.5, 0.5}}, Case{3, 0.125, {3, -3, 3, 3}, {0, 0}}}) {
+    INFO("tile " << k.tile << ", rotation " << k.rotation);
+    Rig r;
+    noise(r, "n", 8);
+    Node& s = r.add("s", "safe_transform_grayscale");
+    s.params["tile"] = ParamValue::integer(k.tile);
+    s.params["rotation"] = ParamValue::real(k.rotation);
+    Node& t = r.add("t", "transformation");
+    t.params["matrix22"] = ParamValue::vec(k.matrix);
+    t.params["offset"] = ParamValue::vec(k.offset);
+    r.link("n", "s", "input");
+    r.link("n", "t", "input1");
+    auto all = r.all(64);
+    CHECK((all.at("s:output") - all.at("t:output")).abs().max().item<double>() < 1e-5);
+    // and the mip level matters: unfiltered sampling differs.
+    Node& m = r.add("m", "safe_transform_grayscale");
+    m.params["tile"] = ParamValue::integer(k.tile);
+    m.params["rotation"] = ParamValue::real(k.rotation);
+    m.params["mipmapmode"] = ParamValue::choice(1);
+    r.link("n", "m", "input");
+    all = r.all(64);
+    CHECK((all.at("s:output") - all.at("m:output")).abs().max().item<double>() > 0.05);
   }
 }
 
