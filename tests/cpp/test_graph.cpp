@@ -286,6 +286,9 @@ TEST_CASE("a version 2 file is read with edge_detect and make_it_tile_photo rewr
       {"id": "e", "type": "edge_detect", "params": {"edge_width": 0.5}},
       {"id": "e2", "type": "edge_detect", "params": {"invert": true, "edge_roundness": 2}},
       {"id": "p", "type": "make_it_tile_photo_grayscale", "params": {"Mask_Size_V": 0.2}},
+      {"id": "b", "type": "blur", "params": {"intensity": 4}},
+      {"id": "b0", "type": "blur"},
+      {"id": "hq", "type": "blur_hq_grayscale", "params": {"Intensity": 2}},
       {"id": "o", "type": "output_roughness"}],
     "edges": [{"from": "src", "to": "e:input"}, {"from": "src", "to": "e2:input"}, {"from": "src", "to": "p:Source"},
               {"from": "e", "to": "o:input"}]})";
@@ -299,6 +302,10 @@ TEST_CASE("a version 2 file is read with edge_detect and make_it_tile_photo rewr
   // make_it_tile_photo: version 2's default band 0.5 made explicit, a set one kept.
   CHECK(v2.find("p")->params.at("Mask_Size_H").values[0] == 0.5);
   CHECK(v2.find("p")->params.at("Mask_Size_V").values[0] == 0.2);
+  // Blurs: a box with the Gaussian's standard deviation (box side 2 r: r = sqrt(3)/2 x; Blur HQ: 0.928 x).
+  CHECK(v2.find("b")->params.at("intensity").values[0] == Approx(4.0 * std::sqrt(3.0) / 2.0));
+  CHECK(v2.find("b0")->params.at("intensity").values[0] == Approx(10.0 * std::sqrt(3.0) / 2.0));
+  CHECK(v2.find("hq")->params.at("Intensity").values[0] == Approx(2.0 * 0.5 * std::sqrt(6.0) / 1.32));
   // A version 3 file is read as written.
   Graph v3 = Graph::from_json(R"({"format": "matgraph.graph", "version": 3,)" + body);
   CHECK(v3.find("e")->params.count("invert") == 0);

@@ -124,8 +124,19 @@ void upgrade_from_version_1(Graph& g) {
   }
 }
 
+// Version 2's blurs were Gaussians of standard deviation (length / 2) pixels at 256 px; version 3's are
+// Substance's boxes. The same standard deviation: a box of side 2 r (Blur, Highpass) has r = sqrt(3) / 2 x
+// the length; Blur HQ's four directional boxes of half-length 0.66 r, r = 0.928 x the length.
+void keep_blur_width(Node& n, const std::string& param, double version_2_default, double factor) {
+  n.params[param] = ParamValue::real(values_or(n, param, {version_2_default})[0] * factor);
+}
+
 void upgrade_from_version_2(Graph& g) {
+  const double box = std::sqrt(3.0) / 2.0, hq = 0.5 / (1.32 / std::sqrt(6.0));
   for (Node& n : g.nodes()) {
+    if (n.type == "blur") keep_blur_width(n, "intensity", 10.0, box);
+    if (n.type == "highpass_grayscale") keep_blur_width(n, "Radius", 6.0, box);
+    if (n.type == "blur_hq" || n.type == "blur_hq_grayscale") keep_blur_width(n, "Intensity", 10.0, hq);
     if (n.type == "edge_detect") upgrade_edge_detect(n);
     if (n.type == "make_it_tile_photo_grayscale") upgrade_make_it_tile_photo(n);
     if (n.type == "vector_morph_grayscale")  // version 2 moved (2 RG - 1) x amount, version 3 (RG - 0.5) x amount
