@@ -322,7 +322,8 @@ def is_origin(r: dict) -> bool:
 
 
 def node_type_rows(records: list, key) -> list:
-    """Per group (node type, or type + pattern): instances, inputs agree, origins, median MAD."""
+    """Per group (node type, or type + pattern): instances, inputs agree, of those within AGREE and
+    origins (> DIFFER), median MAD."""
     groups = defaultdict(list)
     for r in records:
         if r["output_mad"] is not None:
@@ -331,6 +332,7 @@ def node_type_rows(records: list, key) -> list:
     for group, rs in groups.items():
         agree = [r for r in rs if r["inputs_complete"] and r["input_mad"] < AGREE]
         rows.append({"group": group, "instances": len(rs), "inputs_agree": len(agree),
+                     "within": sum(r["output_mad"] <= AGREE for r in agree),
                      "differ": sum(r["output_mad"] > DIFFER for r in agree),
                      "median_mad": statistics.median(r["output_mad"] for r in agree) if agree else None,
                      "median_mad_all": statistics.median(r["output_mad"] for r in rs)})
@@ -350,7 +352,8 @@ def summary(graph_rows: list) -> dict:
             "fed_types": dict(sorted(fed.items(), key=lambda kv: (-kv[1], kv[0]))),
             "failed": [g["graph"] for g in graph_rows if g["status"] != "ok"],
             "basecolor_median": statistics.median(values) if values else None,
-            "below_0.02": sum(v < 0.02 for v in values), "above_0.1": sum(v > 0.1 for v in values),
+            "below_0.02": sum(v < 0.02 for v in values), "above_0.05": sum(v > 0.05 for v in values),
+            "above_0.1": sum(v > 0.1 for v in values),
             "worst": [(g["graph"], g["basecolor"]) for g in worst]}
 
 
@@ -362,19 +365,20 @@ def markdown(graph_rows: list, type_rows: list, pattern_rows: list, summ: dict, 
     """The report: summary, per-node-type table, parameter patterns, per-graph table."""
     out = [f"# matgraph vs DiffMat at {res} px\n",
            f"{summ['compared']} of {summ['graphs']} graphs compared; basecolor MAD median "
-           f"{fmt(summ['basecolor_median'], 4)}, {summ['below_0.02']} below 0.02, "
+           f"{fmt(summ['basecolor_median'], 4)}, {summ['below_0.02']} below 0.02, {summ['above_0.05']} above 0.05, "
            f"{summ['above_0.1']} above 0.1. Failed: {', '.join(summ['failed']) or 'none'}.\n",
            "Fed from matgraph (not compared): " + ", ".join(
                f"{t} {n}" for t, n in summ["fed_types"].items()) + ".\n",
-           "## Per node type\n", "inputs agree: every input within %g MAD; differ: of those, output "
-           "MAD > %g (origins); median MAD over the instances whose inputs agree (all instances in "
-           "brackets).\n" % (AGREE, DIFFER)]
-    out += table_lines(["node", "instances", "inputs agree", "differ > 0.02", "median MAD"],
-                       [[f"`{r['group']}`", r["instances"], r["inputs_agree"], r["differ"],
+           "## Per node type\n", "inputs agree: every input within %g MAD; within: of those, output "
+           "within %g too; differ: output MAD > %g (origins); median MAD over the instances whose inputs "
+           "agree (all instances in brackets).\n" % (AGREE, AGREE, DIFFER)]
+    out += table_lines(["node", "instances", "inputs agree", "within 0.003", "differ > 0.02", "median MAD"],
+                       [[f"`{r['group']}`", r["instances"], r["inputs_agree"], within(r), r["differ"],
                          f"{fmt(r['median_mad'])} ({fmt(r['median_mad_all'])})"] for r in type_rows])
     out += ["\n## Parameter patterns\n"]
-    out += table_lines(["node, parameter pattern", "instances", "inputs agree", "differ > 0.02", "median MAD"],
-                       [[f"`{r['group'][0]}`, {r['group'][1]}", r["instances"], r["inputs_agree"],
+    out += table_lines(["node, parameter pattern", "instances", "inputs agree", "within 0.003", "differ > 0.02",
+                        "median MAD"],
+                       [[f"`{r['group'][0]}`, {r['group'][1]}", r["instances"], r["inputs_agree"], within(r),
                          r["differ"], fmt(r["median_mad"])] for r in pattern_rows])
     out += ["\n## Per graph\n"]
     out += table_lines(["graph", "basecolor", "normal", "roughness", "metallic", "nodes", "fed",
@@ -384,6 +388,12 @@ def markdown(graph_rows: list, type_rows: list, pattern_rows: list, summ: dict, 
                          "; ".join(g.get("worst_origins", [])) or g.get("error", "")]
                         for g in graph_rows])
     return "\n".join(out) + "\n"
+
+
+def within(row: dict) -> str:
+    """Instances within AGREE, with their share of those whose inputs agree."""
+    n = row["inputs_agree"]
+    return f"{row['within']} ({100.0 * row['within'] / n:.0f} %)" if n else "-"
 
 
 def table_lines(header: list, rows: list) -> list:

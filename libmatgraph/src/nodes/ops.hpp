@@ -88,6 +88,12 @@ at::Tensor fft_filter(const at::Tensor& img, const at::Tensor& transfer);
 /// (Fourier domain), differentiable in intensity.
 at::Tensor box_blur(const at::Tensor& img, const at::Tensor& intensity);
 
+/// Substance's Directional Blur (the atomic node, as DiffMat implements it): along `angle` (turns, B x 1 x 1 x 1),
+/// a line of half-length intensity pixels at 256 px (B x 1 x 1 x 1) whose end pixels weigh their coverage; off
+/// the axes a three-row kernel following the line's slope (three by three for short lines). Wrapped, clamped
+/// to [0,1]; differentiable in the weights (the kernel's extent and shape follow the values).
+at::Tensor directional_blur(const at::Tensor& img, const at::Tensor& intensity, const at::Tensor& angle);
+
 /// Box (motion) blur along a direction: the average over a centred segment of `length` (UV) at
 /// `angle` (radians, +u towards +v), both B x 1 x 1 x 1. Computed in the Fourier domain (the
 /// segment's transfer function is a sinc), so it wraps exactly and is differentiable in both.

@@ -2,6 +2,8 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <tuple>
+#include <vector>
 
 #include "node_helpers.hpp"
 #include "support.hpp"
@@ -47,6 +49,37 @@ TEST_CASE("dirmotionblur along 0 keeps horizontal stripes and averages vertical 
   const double sd = all.at("s:output").std().item<double>(), sv = all.at("v:output").std().item<double>();
   CHECK(sd < 0.95 * sv);
   CHECK(sd > 0.3 * sv);
+}
+
+TEST_CASE("dirmotionblur draws Substance's kernel: coverage-weighted ends, diagonal taps for short lines",
+          "[nodes][blur]") {
+  // At 256 px. Horizontal, intensity 1.5: (1.5 - 0.5) cos 0 = 1, weights clamp(1 + 1 - |j|) = (1, 1, 1) / 3.
+  // An eighth of a turn, intensity 1.2: (1.2 - 0.5) cos 45 = 0.495, a 3 x 3 kernel whose diagonal (tan = 1)
+  // weighs (0.495, 1, 0.495) / 1.99, along (-1, -1) .. (1, 1); three eighths: along (-1, 1) .. (1, -1).
+  struct Case {
+    double intensity, angle;
+    std::vector<std::tuple<int, int, double>> taps;  // (dy, dx, weight)
+  };
+  const double e = 0.7 * std::cos(M_PI / 4.0);
+  for (const Case& k :
+       {Case{1.5, 0.0, {{0, -1, 1.0 / 3}, {0, 0, 1.0 / 3}, {0, 1, 1.0 / 3}}},
+        Case{1.5, 0.25, {{-1, 0, 1.0 / 3}, {0, 0, 1.0 / 3}, {1, 0, 1.0 / 3}}},
+        Case{1.2, 0.125, {{-1, -1, e / (1 + 2 * e)}, {0, 0, 1 / (1 + 2 * e)}, {1, 1, e / (1 + 2 * e)}}},
+        Case{1.2, 0.375, {{-1, 1, e / (1 + 2 * e)}, {0, 0, 1 / (1 + 2 * e)}, {1, -1, e / (1 + 2 * e)}}}}) {
+    INFO("intensity " << k.intensity << ", angle " << k.angle);
+    Rig r;
+    Node& n = r.add("n", "perlin_noise");
+    n.params["scale"] = ParamValue::integer(32);
+    Node& d = r.add("d", "dirmotionblur");
+    d.params["intensity"] = ParamValue::real(k.intensity);
+    d.params["mblurangle"] = ParamValue::real(k.angle);
+    r.connect("n", "d", "input1");
+    auto all = r.all(256);
+    at::Tensor in = all.at("n:output"), want = at::zeros_like(in);
+    // out(p) = sum of weight x in(p + (dy, dx)): in rolled by (-dy, -dx).
+    for (const auto& [dy, dx, w] : k.taps) want = want + at::roll(in, {-dy, -dx}, {2, 3}) * w;
+    CHECK((all.at("d:output") - want).abs().max().item<double>() < 1e-5);
+  }
 }
 
 }  // namespace mgtest::nodes_dirmotionblur

@@ -10,21 +10,19 @@
 
 namespace matgraph::nodes::blur_hq_passes {
 
-// Substance's Blur HQ as its graph computes it: four Directional Blurs one after the other, each a centred segment
-// of half-length 0.66 x intensity pixels at 256 px, at 0, 1/8, 1/4 and 7/8 of a turn; high quality averages that
-// with four more at the sixteenths between. Computed as one periodic Fourier filter (the product of the segments'
-// transfer functions), so it wraps exactly and is differentiable in intensity (B x 1 x 1 x 1).
+// Substance's Blur HQ as its graph computes it: four Directional Blurs one after the other, each of half-length
+// 0.66 x intensity pixels at 256 px (B x 1 x 1 x 1), at 0, 1/8, 1/4 and 7/8 of a turn; high quality averages
+// that with four more at the sixteenths between.
 inline at::Tensor blur_hq_filter(const at::Tensor& img, const at::Tensor& intensity, bool high = false) {
-  auto [kx, ky] = ops::fft_freqs(img.size(2), img.size(3), img.options());
-  at::Tensor length = intensity * (2.0 * 0.66 / 256.0);
+  at::Tensor reach = intensity * 0.66;
   auto passes = [&](std::initializer_list<double> turns) {
-    at::Tensor t = at::ones({}, img.options());
-    for (double a : turns) t = t * at::sinc(length * (kx * std::cos(2.0 * M_PI * a) + ky * std::sin(2.0 * M_PI * a)));
-    return t;
+    at::Tensor x = img;
+    for (double a : turns) x = ops::directional_blur(x, reach, at::full({}, a, img.options()));
+    return x;
   };
-  at::Tensor transfer = passes({0.0, 0.125, 0.25, 0.875});
-  if (high) transfer = 0.5 * (transfer + passes({0.0625, 0.4375, 0.1875, 0.3125}));
-  return ops::fft_filter(img, transfer);
+  at::Tensor out = passes({0.0, 0.125, 0.25, 0.875});
+  if (high) out = 0.5 * (out + passes({0.0625, 0.4375, 0.1875, 0.3125}));
+  return out;
 }
 
 }  // namespace matgraph::nodes::blur_hq_passes
