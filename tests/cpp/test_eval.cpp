@@ -198,7 +198,9 @@ TEST_CASE("parameters of a graph with an empty array (a gradient without keys) e
   EvalOptions o;
   o.resolution = 16;
   Maps m = ev.evaluate(o, p);
-  CHECK(m.get("basecolor").abs().max().item<double>() == 0.0);  // no keys: black
+  // No keys: grey to colour, the noise itself in every colour channel.
+  at::Tensor noise = ev.evaluate_all(o).at("n:output");
+  CHECK((m.get("basecolor").narrow(1, 0, 3) - noise).abs().max().item<double>() < 1e-6);
 }
 
 TEST_CASE("every node evaluates a batch of parameter sets as it evaluates each alone", "[eval][batch]") {

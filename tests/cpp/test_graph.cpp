@@ -269,8 +269,8 @@ TEST_CASE("a version 1 file is read with its parameters rewritten to keep its lo
   // slope_blur: Intensity / 16 became Intensity / 256 (version 1's default was 0.1).
   CHECK(v1.find("b")->params.at("Intensity").values[0] == Approx(8.0));
   CHECK(v1.find("b0")->params.at("Intensity").values[0] == Approx(1.6));
-  // normal: intensity / 64 became intensity x 3/256.
-  CHECK(v1.find("nm")->params.at("intensity").values[0] == Approx(4.0));
+  // normal: intensity / 64 became intensity x 3/256 (version 2), then intensity / 256 (version 3).
+  CHECK(v1.find("nm")->params.at("intensity").values[0] == Approx(12.0));
   // A version 2 file keeps those parameters as written, and files are written as version 3.
   Graph v2 = Graph::from_json(R"({"format": "matgraph.graph", "version": 2,)" + body);
   CHECK(v2.find("u")->params.count("outputcolor") == 0);
@@ -289,6 +289,8 @@ TEST_CASE("a version 2 file is read with edge_detect and make_it_tile_photo rewr
       {"id": "b", "type": "blur", "params": {"intensity": 4}},
       {"id": "b0", "type": "blur"},
       {"id": "hq", "type": "blur_hq_grayscale", "params": {"Intensity": 2}},
+      {"id": "gm", "type": "gradient", "params": {"gradientrgba": []}},
+      {"id": "nm", "type": "normal", "params": {"intensity": 2}},
       {"id": "o", "type": "output_roughness"}],
     "edges": [{"from": "src", "to": "e:input"}, {"from": "src", "to": "e2:input"}, {"from": "src", "to": "p:Source"},
               {"from": "e", "to": "o:input"}]})";
@@ -306,6 +308,11 @@ TEST_CASE("a version 2 file is read with edge_detect and make_it_tile_photo rewr
   CHECK(v2.find("b")->params.at("intensity").values[0] == Approx(4.0 * std::sqrt(3.0) / 2.0));
   CHECK(v2.find("b0")->params.at("intensity").values[0] == Approx(10.0 * std::sqrt(3.0) / 2.0));
   CHECK(v2.find("hq")->params.at("Intensity").values[0] == Approx(2.0 * 0.5 * std::sqrt(6.0) / 1.32));
+  // An empty gradient was transparent black; now it converts grey to colour: one black key keeps the look.
+  CHECK(v2.find("gm")->params.at("gradientrgba").values == std::vector<double>{0, 0, 0, 0, 0});
+  // normal: intensity x 3/256 became intensity / 256, and the height went into alpha by default.
+  CHECK(v2.find("nm")->params.at("intensity").values[0] == Approx(6.0));
+  CHECK(v2.find("nm")->params.at("input2alpha").values[0] == 0.0);
   // A version 3 file is read as written.
   Graph v3 = Graph::from_json(R"({"format": "matgraph.graph", "version": 3,)" + body);
   CHECK(v3.find("e")->params.count("invert") == 0);

@@ -536,3 +536,26 @@ TEST_CASE("sbs: the corpus parses, and every lenient import validates and evalua
   WARN("sbs corpus: " << files.size() << " files parse, " << strict << " import strictly, " << lenient_ok
                       << " lenient imports validate and evaluate at 32 px; most missing: " << common);
 }
+
+TEST_CASE("the gradient map's interpolation is read in Substance's order", "[sbs]") {
+  // Substance stores interpmode 0 (linear), 1 (smooth), 2 (none); matgraph's choices are none, linear, smooth.
+  for (const auto& [stored, choice] : {std::pair<int, std::string>{0, "linear"}, {1, "smooth"}, {2, "none"}}) {
+    INFO("stored " << stored);
+    std::string text =
+        package(uniform_node(10, false, "0.5 0.5 0.5 1") +
+                    filter_node(20, "gradient", true, {{"input1", 10}},
+                                "<parameter><name v=\"interpmode\"/><paramValue><constantValueInt32 v=\"" +
+                                    std::to_string(stored) + "\"/></paramValue></parameter>") +
+                    bridge_node(30, 20, 1000),
+                {{1000, "baseColor"}});
+    SbsImport imp = import_sbs_text(text, {}, "interp.sbs");
+    REQUIRE(imp.imported);
+    const Node* g = nullptr;
+    for (const Node& n : imp.graph.nodes())
+      if (n.type == "gradient") g = &n;
+    REQUIRE(g != nullptr);
+    const NodeType& t = Registry::global().at("gradient");
+    const auto index = static_cast<std::size_t>(g->param(t, "interpmode").values[0]);
+    CHECK(t.find_param("interpmode")->choices.at(index) == choice);
+  }
+}

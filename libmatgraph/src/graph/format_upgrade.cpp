@@ -138,6 +138,13 @@ void upgrade_from_version_2(Graph& g) {
     if (n.type == "highpass_grayscale") keep_blur_width(n, "Radius", 6.0, box);
     if (n.type == "blur_hq" || n.type == "blur_hq_grayscale") keep_blur_width(n, "Intensity", 10.0, hq);
     if (n.type == "edge_detect") upgrade_edge_detect(n);
+    if (n.type == "normal") {  // version 2: intensity x 3/256 and alpha 1 by default; version 3: / 256, the height
+      n.params["intensity"] = ParamValue::real(std::min(3.0 * values_or(n, "intensity", {1.0})[0], 256.0));
+      if (!n.params.count("input2alpha")) n.params["input2alpha"] = ParamValue::boolean(false);
+    }
+    auto keys = n.params.find("gradientrgba");  // version 2's empty gradient was transparent black
+    if (n.type == "gradient" && keys != n.params.end() && keys->second.values.empty())
+      keys->second = ParamValue::array({0.0, 0.0, 0.0, 0.0, 0.0});
     if (n.type == "make_it_tile_photo_grayscale") upgrade_make_it_tile_photo(n);
     if (n.type == "vector_morph_grayscale")  // version 2 moved (2 RG - 1) x amount, version 3 (RG - 0.5) x amount
       n.params["amount"] = ParamValue::real(std::min(2.0 * values_or(n, "amount", {0.1})[0], 4.0));

@@ -285,7 +285,7 @@ class Builder {
         }
         v = r.value;
       }
-      apply(nodes_[id], t, *def, convert_value(v, *def), label, show(v));
+      apply(nodes_[id], t, *def, convert_value(substance_enum(t.name, def->name, v), *def), label, show(v));
     }
     for (const SbsParamArray& a : n.arrays) {
       const ParamDef* def = t.find_param_or_alias(a.name);

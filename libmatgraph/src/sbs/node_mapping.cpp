@@ -171,6 +171,15 @@ Conversion convert_value(const Value& v, const ParamDef& def) {
   return failed("unknown parameter type");
 }
 
+Value substance_enum(const std::string& node_type, const std::string& param, Value v) {
+  if (node_type == "gradient" && param == "interpmode" && v.kind != ValueKind::String && !v.v.empty()) {
+    static const double kOrder[] = {1.0, 2.0, 0.0};  // Substance's index -> matgraph's
+    const double i = v.v[0];
+    if (i == 0.0 || i == 1.0 || i == 2.0) v.v[0] = kOrder[static_cast<int>(i)];
+  }
+  return v;
+}
+
 Conversion convert_array(const SbsParamArray& a, const ParamDef& def) {
   if (def.type != ParamType::FloatArray)
     return failed(fmt::format("a parameter array cannot set a {} parameter", to_string(def.type)));

@@ -47,6 +47,11 @@ struct Conversion {
 /// clamped (Substance sliders are soft).
 Conversion convert_value(const Value& v, const ParamDef& def);
 
+/// Substance's stored value of an enum parameter as matgraph's choice index, for the parameters whose
+/// choices matgraph orders differently (the Gradient Map's `interpmode`: Substance 0 linear, 1 smooth,
+/// 2 none; matgraph none, linear, smooth). Other values pass through.
+Value substance_enum(const std::string& node_type, const std::string& param, Value v);
+
 /// Converts a parameter array to a FloatArray `def`: `gradientrgba` cells become records
 /// [position, r, g, b, a]; other arrays concatenate each cell's numbers (all of them, or the
 /// non-bool ones, or the `position` field alone, whichever matches the record width). Records are

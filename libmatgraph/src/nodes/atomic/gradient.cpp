@@ -16,17 +16,19 @@ NodeType make_gradient_map() {
       def::output(OutputKindRule::ColorSwitch, "Colour (or, with colorswitch off, the keys' first component).")};
   t.params = {
       def::records("gradientrgba", 5, {0, 0, 0, 0, 1, 1, 1, 1, 1, 1}, {0, 0, 0, 0, 0}, {1, 1, 1, 1, 1}, 0, 64,
-                   "Gradient keys: [position, r, g, b, a] each; sorted by position when evaluated; none gives black."),
+                   "Gradient keys: [position, r, g, b, a] each; sorted by position when evaluated; with none the node "
+                   "converts grey to colour (each channel the input, alpha 1)."),
       def::boolean("colorswitch", true, "true: colour output; false: grayscale output."),
-      def::choice("interpmode", {"none", "linear"}, 1,
-                  "linear interpolates between keys; none holds each key's colour up to the next key.")};
+      def::choice("interpmode", {"none", "linear", "smooth"}, 1,
+                  "linear interpolates between keys; smooth eases in and out of each key (a cubic with flat "
+                  "tangents, a^2 (3 - 2a)); none holds each key's colour up to the next key.")};
   t.kernel = [](NodeContext& c) {
     at::Tensor x = c.in(0);  // B x 1 x H x W
     at::Tensor keys = c.f("gradientrgba");
     const std::int64_t K = keys.size(1) / 5;
     const bool color_out = c.output_kinds[0] == ChannelKind::Color;
-    if (K == 0) {  // no keys: black (transparent for colour), as Substance shows an empty gradient
-      c.outputs = {at::zeros({c.batch, color_out ? 4 : 1, c.res, c.res}, c.options())};
+    if (K == 0) {  // no keys: Substance's grey-to-colour conversion
+      c.outputs = {color_out ? at::cat({x.expand({-1, 3, -1, -1}), at::ones_like(x)}, 1) : x};
       return;
     }
     keys = keys.view({c.batch, K, 5});
@@ -39,8 +41,9 @@ NodeType make_gradient_map() {
     at::Tensor out = col(0).expand({c.batch, C, c.res, c.res});
     for (std::int64_t k = 0; k + 1 < K; ++k) {
       at::Tensor w;
-      if (c.i("interpmode") == 1) {
+      if (c.i("interpmode") >= 1) {
         w = at::clamp((x - pos(k)) / at::clamp(pos(k + 1) - pos(k), 1e-6, 1.0), 0.0, 1.0);
+        if (c.i("interpmode") == 2) w = w * w * (3.0 - 2.0 * w);
       } else {
         w = (x >= pos(k + 1)).to(x.scalar_type());
       }

@@ -68,13 +68,17 @@ TEST_CASE("normal from a known height: a sine ramp gives the analytic slope", "[
   t.kernel(c);
   at::Tensor n = c.outputs.at(0);
   // Backward differences of the sine (exact for the discrete operator), scaled as documented:
-  // intensity x 3/256 per unit of UV slope (Substance's scale, as DiffMat measured it).
+  // intensity / 256 per unit of UV slope (Substance's, per DiffMat: intensity x R / 256 per pixel step).
   at::Tensor dhdu = A * (at::sin(2 * M_PI * u) - at::sin(2 * M_PI * (u - 1.0 / R))) * static_cast<double>(R);
-  at::Tensor s = -intensity * 3.0 / 256.0 * dhdu;
+  at::Tensor s = -intensity / 256.0 * dhdu;
   at::Tensor nx = s / at::sqrt(s * s + 1.0);
   CHECK(at::allclose(n[0][0][R / 2], nx * 0.5 + 0.5, 1e-9, 1e-9));
   CHECK(at::allclose(n[0][1], at::full({R, R}, 0.5, at::kDouble), 1e-12, 1e-12));  // no slope along v
   CHECK(at::allclose(n[0][2][R / 2], 1.0 / at::sqrt(s * s + 1.0) * 0.5 + 0.5, 1e-9, 1e-9));
+  CHECK(at::allclose(n[0][3], at::ones({R, R}, at::kDouble)));  // input2alpha off: alpha 1
+  c.discrete["input2alpha"] = {1};                              // on (the default): the height
+  t.kernel(c);
+  CHECK(at::allclose(c.outputs.at(0)[0][3], h[0][0]));
 }
 
 }  // namespace mgtest::nodes_normal
