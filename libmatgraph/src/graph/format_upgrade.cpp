@@ -97,6 +97,19 @@ void upgrade_edge_detect(Node& n) {
     n.params["edge_width"] = ParamValue::real(std::clamp(n.params["edge_width"].values.at(0), 1.0, 16.0));
 }
 
+void upgrade_bevel(Node& n) {
+  // Version 2: a ramp of |distance| UV inside the shapes for a positive distance (outside for a negative one),
+  // a Gaussian of smoothing x (0.1 |distance| + 0.01) UV, the normal at intensity / 64 (central differences).
+  // Version 3 (Substance's): outside for a positive distance, reach distance / 2 UV; smoothing a Blur HQ
+  // (or a non-uniform blur) of `smoothing` px at 256 px (standard deviation about 0.54 smoothing / 256 UV); the
+  // normal at intensity / 256 (the mean of backward and forward differences).
+  const double d = values_or(n, "distance", {0.02})[0], s = values_or(n, "smoothing", {0.0})[0];
+  n.params["distance"] = ParamValue::real(std::clamp(-2.0 * d, -1.0, 1.0));
+  n.params["smoothing"] = ParamValue::real(std::min(s * (0.1 * std::abs(d) + 0.01) * 256.0 / 0.539, 5.0));
+  n.params["non_uniform_blur"] = ParamValue::boolean(false);
+  n.params["normal_intensity"] = ParamValue::real(std::min(4.0 * values_or(n, "normal_intensity", {1.0})[0], 64.0));
+}
+
 void upgrade_make_it_tile_photo(Node& n) {
   // Version 2's default band width was 0.5; version 3's (Substance's) is 0.1.
   for (const char* p : {"Mask_Size_H", "Mask_Size_V"})
@@ -138,6 +151,7 @@ void upgrade_from_version_2(Graph& g) {
     if (n.type == "highpass_grayscale") keep_blur_width(n, "Radius", 6.0, box);
     if (n.type == "blur_hq" || n.type == "blur_hq_grayscale") keep_blur_width(n, "Intensity", 10.0, hq);
     if (n.type == "edge_detect") upgrade_edge_detect(n);
+    if (n.type == "bevel") upgrade_bevel(n);
     if (n.type == "normal") {  // version 2: intensity x 3/256 and alpha 1 by default; version 3: / 256, the height
       n.params["intensity"] = ParamValue::real(std::min(3.0 * values_or(n, "intensity", {1.0})[0], 256.0));
       if (!n.params.count("input2alpha")) n.params["input2alpha"] = ParamValue::boolean(false);

@@ -1,7 +1,7 @@
 #pragma once
-// Shared by the node files `bevel.cpp`, `fibers_1.cpp`, `fibers_2.cpp`, `fur_1.cpp`, `fur_2.cpp`, `fur_3.cpp`,
-// `fur_4.cpp`, `scratches_1.cpp`, `scratches_2.cpp`, `scratches_generator.cpp`, `scratches_generator_normal.cpp`
-// (internal to the nodes area).
+// Shared by the node files `fibers_1.cpp`, `fibers_2.cpp`, `fur_1.cpp`, `fur_2.cpp`, `fur_3.cpp`, `fur_4.cpp`,
+// `scratches_1.cpp`, `scratches_2.cpp`, `scratches_generator.cpp`, `scratches_generator_normal.cpp` (internal to
+// the nodes area).
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 #pragma once
-// Shared by the node files `blur_hq.cpp`, `ambient_occlusion_2.cpp`, `make_it_tile_photo_grayscale.cpp` (internal to
-// the nodes area).
+// Shared by the node files `blur_hq.cpp`, `ambient_occlusion_2.cpp`, `bevel.cpp`, `make_it_tile_photo_grayscale.cpp`
+// (internal to the nodes area).
 
 #include <cmath>
 #include <initializer_list>

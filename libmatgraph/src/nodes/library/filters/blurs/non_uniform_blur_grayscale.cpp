@@ -3,9 +3,12 @@
 #include <cmath>
 
 #include "nodes/define.hpp"
+#include "nodes/library/filters/blurs/non_uniform_passes.hpp"
 #include "nodes/ops.hpp"
 
 namespace matgraph::nodes::non_uniform_blur_grayscale {
+
+using non_uniform_passes::non_uniform_blur;
 
 NodeType make_non_uniform_blur() {
   NodeType t;
@@ -28,31 +31,8 @@ NodeType make_non_uniform_blur() {
       def::integer("Samples", 4, 1, 16, "Most passes (each a smaller ring of samples)."),
       def::integer("Blades", 5, 1, 9, "Samples per pass (the corners of the bokeh polygon).")};
   t.kernel = [](NodeContext& c) {
-    at::Tensor img = c.in(0), eff = c.in(1);
-    auto [u, v] = ops::uv_grid(c.res, c.options());
-    const std::int64_t samples = std::clamp<std::int64_t>(c.i("Samples"), 1, 16);
-    const std::int64_t blades = std::clamp<std::int64_t>(c.i("Blades"), 1, 9);
-    at::Tensor intensity = c.f4("Intensity");
-    // Passes per batch item: min(Samples, ceil(pi Intensity)), at least the first.
-    at::Tensor passes = at::clamp(at::ceil(intensity.detach() * M_PI), 1.0, static_cast<double>(samples));
-    const auto most = static_cast<std::int64_t>(passes.max().item<double>());
-    at::Tensor a = c.f4("Angle") * (-2.0 * M_PI);
-    at::Tensor sa = at::sin(a), ca = at::cos(a);
-    at::Tensor flat = 1.0 - c.f4("Anisotropy"), back = at::clamp(c.f4("Asymmetry") * 0.5, 0.0, 1e9);
-    const double shrink = std::sqrt(std::log(1e3) / std::exp(1.0));
-    for (std::int64_t j = 0; j < most; ++j) {
-      at::Tensor reach = intensity * at::exp(-2.0 * static_cast<double>(j) * shrink / passes) / 256.0 * eff;
-      const double turn = 1.0 / static_cast<double>(samples * (j + 1));
-      at::Tensor out = img;
-      for (std::int64_t i = 1; i <= blades; ++i) {
-        const double th = (static_cast<double>(i) / static_cast<double>(blades) + turn) * 2.0 * M_PI;
-        at::Tensor f1 = flat * std::sin(th), f2 = back * (std::abs(std::cos(th)) - std::cos(th)) + std::cos(th);
-        at::Tensor du = reach * (sa * f1 + ca * f2), dv = reach * (ca * f1 - sa * f2);
-        out = ops::mix(out, ops::sample_wrap(img, u + du, v + dv), at::full({}, 1.0 / static_cast<double>(i + 1)));
-      }
-      img = j == 0 ? out : at::where(passes > static_cast<double>(j), out, img);
-    }
-    c.outputs = {img};
+    c.outputs = {non_uniform_blur(c.in(0), c.in(1), c.i("Samples"), c.i("Blades"), c.f4("Intensity"),
+                                  c.f4("Anisotropy"), c.f4("Asymmetry"), c.f4("Angle"))};
   };
   return t;
 }

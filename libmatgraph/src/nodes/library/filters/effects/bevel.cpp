@@ -3,46 +3,70 @@
 #include <cmath>
 
 #include "nodes/define.hpp"
-#include "nodes/library/patterns/strokes.hpp"
+#include "nodes/library/filters/blurs/blur_hq_passes.hpp"
+#include "nodes/library/filters/blurs/non_uniform_passes.hpp"
 #include "nodes/ops.hpp"
 
 namespace matgraph::nodes::bevel {
 
-using namespace nodes::strokes;
+// Substance's Distance without a source: 1 on the shapes (m above 0.5), falling linearly to 0 at `reach` pixels
+// (between pixel centres); a reach of a pixel or less leaves the thresholded mask.
+at::Tensor falloff(const at::Tensor& m, const at::Tensor& reach) {
+  at::Tensor mask = m.detach() > 0.5;
+  at::Tensor d = ops::distance_transform_wrap(mask).distance.to(m.scalar_type());
+  at::Tensor f = at::clamp(1.0 - d / at::clamp(reach, 1e-9, 1e9), 0.0, 1.0);
+  return at::where(reach <= 1.0, mask.to(m.scalar_type()), f);
+}
 
-// --- bevel ----------------------------------------------------------------------------------------
+// A tangent-space normal (DirectX) from the slope by backward (forward: false) differences, Substance's scale
+// k = intensity x R / 256 per pixel step, encoded n / 2 + 0.5 (RGB).
+at::Tensor encoded_normal(const at::Tensor& h, const at::Tensor& k, bool backward) {
+  const std::int64_t s = backward ? 1 : -1;
+  at::Tensor nx = (at::roll(h, {s}, {3}) - h) * k * static_cast<double>(s);
+  at::Tensor ny = (at::roll(h, {s}, {2}) - h) * k * static_cast<double>(s);
+  at::Tensor len = at::sqrt(nx * nx + ny * ny + 1.0);
+  return at::cat({nx / len * 0.5 + 0.5, ny / len * 0.5 + 0.5, 1.0 / len * 0.5 + 0.5}, 1);
+}
 
 NodeType make_bevel() {
   NodeType t;
   t.name = "bevel";
   t.category = "filter";
   t.doc =
-      "Bevels the shapes of a mask (input above 0.5): a height ramp of width |distance| from the shape edge, "
-      "inwards for positive and outwards for negative distances, then smoothed; plus its normal map. "
-      "Approximation: Substance's corner profile and smoothing are matched by eye.";
+      "Bevels the shapes of a mask (input above 0.5), as Substance's graph does: a positive distance ramps the "
+      "height down outside the shapes, from 1 at their edge to 0 at distance x 128 pixels at 256 px; a negative "
+      "one ramps it inside, from 0 at the edge. Smoothing then blurs it (non_uniform_blur: Non-Uniform Blur of "
+      "intensity smoothing over the ramp, else Blur HQ). The normal map averages the normals of backward and "
+      "forward slopes (intensity normal_intensity / 256 per unit of UV slope, DirectX).";
   t.inputs = {def::input("input", SlotAccept::Gray, "Shapes (mask thresholded at 0.5).")};
   t.outputs = {def::output(OutputKindRule::Color, "Normal map of the height.", "normal"),
                def::output(OutputKindRule::Gray, "Bevelled height in [0,1].", "height")};
-  t.params = {
-      def::real("distance", 0.02, -1.0, 1.0, "Bevel width in UV: positive inside the shapes, negative outside."),
-      def::real("smoothing", 0.0, 0.0, 1.0,
-                "Blur of the bevelled height (sigma, in tenths of the bevel width plus a hundredth of the tile)."),
-      def::real("normal_intensity", 1.0, 0.0, 64.0, "Slope scale of the normal map (as the normal node's intensity).")};
+  t.params = {def::real("distance", 0.5, -1.0, 1.0,
+                        "Reach of the bevel: x 128 pixels at 256 px; positive outside the shapes, negative inside."),
+              def::real("smoothing", 0.0, 0.0, 5.0, "Blur of the bevelled height, pixels at 256 px."),
+              def::boolean("non_uniform_blur", true, "Smooth with a non-uniform blur that spares the flat background."),
+              def::real("normal_intensity", 10.0, 0.0, 64.0,
+                        "Slope scale of the normal map (as the normal node's intensity).")};
   t.kernel = [](NodeContext& c) {
-    at::Tensor in = c.in(0);
-    at::Tensor mask = in > 0.5;
-    const double r = static_cast<double>(in.size(3));
-    // Distances (UV) from inside pixels to the outside and from outside pixels to the inside.
-    at::Tensor din = at::clamp(ops::distance_transform_wrap(at::logical_not(mask)).distance, 0.0, 1e6) / r;
-    at::Tensor dout = at::clamp(ops::distance_transform_wrap(mask).distance, 0.0, 1e6) / r;
-    at::Tensor sdist = at::where(mask, din - 0.5 / r, 0.5 / r - dout).to(in.scalar_type());  // > 0 inside
-    at::Tensor D = c.f4("distance");
-    at::Tensor w = at::sqrt(D * D + 1e-8);
-    at::Tensor neg = (D < 0).to(in.scalar_type());
-    at::Tensor h = at::clamp(sdist / w + neg, 0.0, 1.0);
-    at::Tensor sig = c.f4("smoothing") * (0.1 * w + 0.01);
-    h = at::clamp(ops::gaussian_blur(h, sig), 0.0, 1.0);
-    c.outputs = {to_normal(h, c.f4("normal_intensity"), false), h};
+    at::Tensor in = c.in(0), D = c.f4("distance");
+    const double half_res = static_cast<double>(c.res) / 2.0;  // distance x 128 px at 256 px, in pixels
+    at::Tensor outside = falloff(in, D * half_res), inside = 1.0 - falloff(1.0 - in, -D * half_res);
+    at::Tensor h = at::where(D > 0, outside, at::where(D < 0, inside, in));
+    at::Tensor smoothing = c.f4("smoothing");
+    if (smoothing.max().item<double>() > 0.0) {
+      at::Tensor smooth;
+      if (c.b("non_uniform_blur")) {
+        at::Tensor effect = at::clamp(ops::box_blur(h, at::full({}, 0.5, c.options())) / 0.0214, 0.0, 1.0);
+        at::Tensor zero = at::zeros({}, c.options());
+        smooth = non_uniform_passes::non_uniform_blur(h, effect, 6, 5, smoothing, zero, zero, zero);
+      } else {
+        smooth = blur_hq_passes::blur_hq_filter(h, smoothing);
+      }
+      h = at::where(smoothing > 0, smooth, h);
+    }
+    at::Tensor k = c.f4("normal_intensity") * (static_cast<double>(c.res) / 256.0);
+    at::Tensor n = (encoded_normal(h, k, true) + encoded_normal(h, k, false)) * 0.5;
+    c.outputs = {at::cat({n, at::ones_like(h)}, 1), h};
   };
   return t;
 }
@@ -52,8 +76,8 @@ NodeType make_bevel() {
 namespace matgraph {
 
 MATGRAPH_REGISTER_NODES(bevel) {
-  registry.add(def::with_test_params(nodes::bevel::make_bevel(), {{"distance", ParamValue::real(0.05)},
-                                                                  {"normal_intensity", ParamValue::real(2)},
+  registry.add(def::with_test_params(nodes::bevel::make_bevel(), {{"distance", ParamValue::real(0.3)},
+                                                                  {"normal_intensity", ParamValue::real(8)},
                                                                   {"smoothing", ParamValue::real(0.3)}}));
 }
 
