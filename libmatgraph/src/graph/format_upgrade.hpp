@@ -19,6 +19,7 @@ namespace matgraph {
 /// `edge_detect` (Substance's construction: black edges on white, default roundness 4),
 /// `make_it_tile_photo_grayscale` (default band width 0.1), `gradient` (no keys: grey to colour), `normal`
 /// (intensity / 256, the height in alpha by default), `bevel` (Substance's distance, smoothing and scale),
+/// `curvature` (0.8 x intensity per step),
 /// `non_uniform_blur_grayscale` (default intensity 10), `vector_morph_grayscale` (half the travel per unit), and the
 /// blurs (`blur`, `highpass_grayscale`, `blur_hq(_grayscale)`: boxes of the Gaussians' standard deviation). Nodes whose
 /// construction changed without a parameter that maps (`warp`'s backward differences, `ambient_occlusion_2`,

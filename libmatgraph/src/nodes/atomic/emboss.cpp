@@ -15,7 +15,8 @@ NodeType make_emboss() {
   t.category = "filter";
   t.doc =
       "Emboss: lights the input by the slopes of a height map. For each axis, s = intensity / 256 x l x dh "
-      "(l the light direction (cos, sin) of lightangle turns, dh the height's slope in UV); a positive s adds "
+      "(l the light direction (cos, sin) of lightangle turns, dh the height's slope in UV, by backward "
+      "differences as Substance reads it); a positive s adds "
       "s x highlightcolor, a negative one subtracts |s| x (1 - shadowcolor). Clamped to [0,1]; alpha passes through.";
   t.inputs = {def::input("input1", SlotAccept::Any, "Image to light (a uniform grey gives a classic emboss)."),
               def::input("inputgradient", SlotAccept::Gray, "Height map whose slopes catch the light.")};
@@ -29,7 +30,7 @@ NodeType make_emboss() {
   t.kernel = [](NodeContext& c) {
     auto [rgb, alpha] = split_alpha(c.in(0));
     const std::int64_t C = rgb.size(1);
-    auto [du, dv] = ops::gradient_wrap(c.in(1));
+    auto [du, dv] = ops::backward_gradient_wrap(c.in(1));
     at::Tensor a = c.f4("lightangle") * (2.0 * M_PI);
     at::Tensor k = c.f4("intensity") / 256.0;
     at::Tensor hl = ops::per_channel(c, "highlightcolor", C), sh = ops::per_channel(c, "shadowcolor", C);

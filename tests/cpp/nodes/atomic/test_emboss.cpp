@@ -30,7 +30,8 @@ TEST_CASE("emboss: a flat height changes nothing, slopes facing the light bright
       CHECK(out.narrow(1, ch, 1).max().item<double>() == Approx(expected[ch]).margin(1e-6));
     }
   }
-  // Light along +u on grey: out = 0.5 + intensity / 256 x dh/du (white highlight, black shadow).
+  // Light along +u on grey: out = 0.5 + intensity / 256 x dh/du (white highlight, black shadow), the slope by
+  // backward differences, (h[x] - h[x - 1]) R.
   Rig r;
   gray(r, "g", 0.5);
   noise(r, "h", 2);
@@ -40,7 +41,7 @@ TEST_CASE("emboss: a flat height changes nothing, slopes facing the light bright
   r.connect("h", "e", "inputgradient");
   auto all = r.all(64);
   at::Tensor h = all.at("h:output"), out = all.at("e:output");
-  at::Tensor du = (at::roll(h, -1, 3) - at::roll(h, 1, 3)) * (64.0 / 2.0);
+  at::Tensor du = (h - at::roll(h, 1, 3)) * 64.0;
   CHECK(at::allclose(out, at::clamp(0.5 + 8.0 / 256.0 * du, 0.0, 1.0), 1e-5, 1e-5));
   CHECK((out - 0.5).abs().max().item<double>() > 0.02);
 }

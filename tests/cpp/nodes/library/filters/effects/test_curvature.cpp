@@ -51,4 +51,28 @@ TEST_CASE("curvature is white on bumps, and normal_to_height recovers the height
   CHECK(avg(r.run("x", "Output")) == Approx(0.5).margin(1e-6));
 }
 
+TEST_CASE("curvature adds the embosses of the normal's red along u and green along v", "[nodes][normals_noises]") {
+  // A normal map from a noise (at 256 px): out = clamp(ex + ey - 0.5), ex = clamp(0.5 + 0.8 I (R[x + 1] - R[x])),
+  // ey = clamp(0.5 +- 0.8 I (G[y + 1] - G[y])), + for DirectX, - for OpenGL.
+  for (int format : {0, 1}) {
+    INFO("normal_format " << format);
+    Rig r;
+    noise(r, "h", 8);
+    Node& nm = r.add("n", "normal");
+    nm.params["intensity"] = ParamValue::real(20.0);
+    r.connect("h", "n", "input1");
+    Node& x = r.add("x", "curvature");
+    x.params["intensity"] = ParamValue::real(2.0);
+    x.params["normal_format"] = ParamValue::choice(format);
+    r.connect("n", "x", "Input");
+    auto all = r.all(256);
+    at::Tensor n = all.at("n:output"), red = n.narrow(1, 0, 1), green = n.narrow(1, 1, 1);
+    const double k = 0.8 * 2.0, sign = format == 1 ? -1.0 : 1.0;
+    at::Tensor ex = at::clamp(0.5 + k * (at::roll(red, {-1}, {3}) - red), 0.0, 1.0);
+    at::Tensor ey = at::clamp(0.5 + sign * k * (at::roll(green, {-1}, {2}) - green), 0.0, 1.0);
+    CHECK((all.at("x:Output") - at::clamp(ex + ey - 0.5, 0.0, 1.0)).abs().max().item<double>() < 1e-5);
+    CHECK((all.at("x:Output") - 0.5).abs().max().item<double>() > 0.01);
+  }
+}
+
 }  // namespace mgtest::nodes_curvature
