@@ -37,15 +37,6 @@ inline at::Tensor encode(const Normal& n, bool opengl) {
   return at::cat({n.x * 0.5 + 0.5, y * 0.5 + 0.5, n.z * 0.5 + 0.5, at::ones_like(n.x)}, 1);
 }
 
-// Convexity of the surface a normal map describes: d(nx)/du + d(ny)/dv (DirectX y), in UV units.
-inline at::Tensor divergence(const Normal& n) {
-  auto [dxu, dxv] = ops::gradient_wrap(n.x);
-  auto [dyu, dyv] = ops::gradient_wrap(n.y);
-  (void)dxv;
-  (void)dyu;
-  return dxu + dyv;
-}
-
 // Several Gaussian blurs of one image (the same as ops::gaussian_blur) sharing its spectrum.
 struct MultiBlur {
   at::Tensor spec, k2;
