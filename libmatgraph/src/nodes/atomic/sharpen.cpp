@@ -14,17 +14,18 @@ NodeType make_sharpen() {
   t.name = "sharpen";
   t.category = "filter";
   t.doc =
-      "Sharpen (unsharp mask): out = in + 2 intensity (in - blur(in)), the blur a Gaussian of 1 pixel at 256 px "
-      "(so intensity matches Substance's 3x3 Laplacian kernel on a 256 px map, at every resolution); wraps; "
-      "clamped to [0,1]; alpha passes through.";
+      "Sharpen, as Substance: out = in + intensity x (4 in - its four neighbours), the 3 x 3 Laplacian, at 256 px; "
+      "at R px the Laplacian is weighted by (R / 256)^2 so that smooth images sharpen alike at every size. "
+      "Wraps; clamped to [0,1]; alpha passes through.";
   t.inputs = {def::input("input1", SlotAccept::Any, "Image to sharpen.")};
   t.outputs = {def::output(OutputKindRule::FollowInputs, "Sharpened image.")};
   t.params = {def::real("intensity", 1.0, 0.0, 64.0, "Strength of the sharpening (0 leaves the image unchanged).")};
   t.kernel = [](NodeContext& c) {
     auto [rgb, alpha] = split_alpha(c.in(0));
-    at::Tensor sigma = at::full({1, 1, 1, 1}, 1.0 / 256.0, c.options());
-    at::Tensor detail = rgb - ops::gaussian_blur(rgb, sigma);
-    c.outputs = {join_alpha(at::clamp(rgb + 2.0 * c.f4("intensity") * detail, 0.0, 1.0), alpha)};
+    at::Tensor laplacian = rgb * 4.0 - at::roll(rgb, {1}, {3}) - at::roll(rgb, {-1}, {3}) - at::roll(rgb, {1}, {2}) -
+                           at::roll(rgb, {-1}, {2});
+    const double scale = std::pow(static_cast<double>(c.res) / 256.0, 2.0);
+    c.outputs = {join_alpha(at::clamp(rgb + c.f4("intensity") * scale * laplacian, 0.0, 1.0), alpha)};
   };
   return t;
 }

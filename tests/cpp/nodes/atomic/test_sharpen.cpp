@@ -42,4 +42,22 @@ TEST_CASE("sharpen keeps constants and raises the contrast of noise", "[nodes][s
   }
 }
 
+TEST_CASE("sharpen adds intensity x the 3 x 3 Laplacian at 256 px, weighted by (R / 256)^2 elsewhere",
+          "[nodes][sharpen]") {
+  for (int res : {256, 128}) {
+    INFO("resolution " << res);
+    Rig r;
+    noise(r, "n", 16);
+    Node& s = r.add("s", "sharpen");
+    s.params["intensity"] = ParamValue::real(0.8);
+    r.connect("n", "s", "input1");
+    auto all = r.all(res);
+    at::Tensor x = all.at("n:output");
+    at::Tensor lap =
+        x * 4.0 - at::roll(x, {1}, {3}) - at::roll(x, {-1}, {3}) - at::roll(x, {1}, {2}) - at::roll(x, {-1}, {2});
+    const double w = (res / 256.0) * (res / 256.0);
+    CHECK((all.at("s:output") - at::clamp(x + 0.8 * w * lap, 0.0, 1.0)).abs().max().item<double>() < 1e-5);
+  }
+}
+
 }  // namespace mgtest::nodes_sharpen
