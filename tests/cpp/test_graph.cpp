@@ -292,6 +292,7 @@ TEST_CASE("a version 2 file is read with edge_detect and make_it_tile_photo rewr
       {"id": "gm", "type": "gradient", "params": {"gradientrgba": []}},
       {"id": "nm", "type": "normal", "params": {"intensity": 2}},
       {"id": "bv", "type": "bevel", "params": {"distance": 0.1}},
+      {"id": "gc", "type": "grayscaleconversion"},
       {"id": "o", "type": "output_roughness"}],
     "edges": [{"from": "src", "to": "e:input"}, {"from": "src", "to": "e2:input"}, {"from": "src", "to": "p:Source"},
               {"from": "e", "to": "o:input"}]})";
@@ -317,6 +318,7 @@ TEST_CASE("a version 2 file is read with edge_detect and make_it_tile_photo rewr
   // bevel: an inward ramp of 0.1 UV is now a distance of -0.2; the normal intensity 1 became 4.
   CHECK(v2.find("bv")->params.at("distance").values[0] == Approx(-0.2));
   CHECK(v2.find("bv")->params.at("normal_intensity").values[0] == Approx(4.0));
+  CHECK(v2.find("gc")->params.at("channelsweights").values[0] == Approx(1.0 / 3.0));
   // A version 3 file is read as written.
   Graph v3 = Graph::from_json(R"({"format": "matgraph.graph", "version": 3,)" + body);
   CHECK(v3.find("e")->params.count("invert") == 0);

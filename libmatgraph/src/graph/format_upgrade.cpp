@@ -152,6 +152,8 @@ void upgrade_from_version_2(Graph& g) {
     if (n.type == "blur_hq" || n.type == "blur_hq_grayscale") keep_blur_width(n, "Intensity", 10.0, hq);
     if (n.type == "edge_detect") upgrade_edge_detect(n);
     if (n.type == "bevel") upgrade_bevel(n);
+    if (n.type == "grayscaleconversion" && !n.params.count("channelsweights"))  // version 2's default: 1/3 each
+      n.params["channelsweights"] = ParamValue::vec({1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0, 0.0});
     if (n.type == "curvature")  // version 2: I / 256 per UV slope of the encoded normal; version 3: 0.8 I / 256
       n.params["intensity"] = ParamValue::real(std::min(1.25 * values_or(n, "intensity", {1.0})[0], 16.0));
     if (n.type == "normal") {  // version 2: intensity x 3/256 and alpha 1 by default; version 3: / 256, the height

@@ -20,6 +20,13 @@ TEST_CASE("grayscale conversion weighs the channels", "[nodes][grayscale]") {
   g.params["channelsweights"] = ParamValue::vec({0.5, 0.25, 0.25, 0.0});
   r.g.connect("c", "output", "g", "input1");
   CHECK(avg(r.run("g")) == Approx(0.5 * 0.9 + 0.25 * 0.3 + 0.25 * 0.6).margin(1e-5));
+  // Substance's default weights: 0.33 each, so white becomes 0.99.
+  Rig w;
+  Node& white = w.add("c", "uniform");
+  white.params["outputcolor"] = ParamValue::vec({1.0, 1.0, 1.0, 1.0});
+  w.add("g", "grayscaleconversion");
+  w.g.connect("c", "output", "g", "input1");
+  CHECK(avg(w.run("g")) == Approx(0.99).margin(1e-5));
 }
 
 }  // namespace mgtest::nodes_grayscaleconversion
