@@ -44,7 +44,8 @@ NodeType make_ambient_occlusion_2() {
       "spreading x 128 pixels at 256 px (Blur HQ), added to the height and remapped from 0.5, times itself plus "
       "the slope (1 - the z of a normal map of intensity 16); then split into three frequency bands (the image "
       "and its Blur HQ at half size by 2.2 px and at a quarter size by 3.3 px) and put back with the equalizer's "
-      "gains (low band's midtone (e0 + 1) / 2, then opacities e1 + 0.5 and e2 + 0.5 of the add/sub blends); "
+      "gains (the low band's midtone (e0 + 1) / 2; the middle band over it, then the fine band over that, by "
+      "add/sub blends of opacity e1 + 0.5 and e2 + 0.5); "
       "finally Levels with low, mid and high.";
   t.inputs = {def::input("Source", SlotAccept::Gray, "Height map.")};
   t.outputs = {def::output(OutputKindRule::Gray, "Ambient occlusion in [0,1].", "ambient_occlusion")};
@@ -70,8 +71,8 @@ NodeType make_ambient_occlusion_2() {
     at::Tensor band0 = add_sub(resized(1.0 - ao1, c.res), ao, half);
     at::Tensor band1 = add_sub(resized(1.0 - ao2, r1), ao1, half);
     ao2 = levels(ao2, zero, (e(eq, 0) + 1.0) * 0.5, one);
-    band1 = add_sub(resized(ao2, r1), band1, e(eq, 1) + 0.5);
-    at::Tensor out = add_sub(resized(band1, c.res), band0, e(eq, 2) + 0.5);
+    band1 = add_sub(band1, resized(ao2, r1), e(eq, 1) + 0.5);
+    at::Tensor out = add_sub(band0, resized(band1, c.res), e(eq, 2) + 0.5);
     c.outputs = {levels(out, e(lv, 0), e(lv, 1), e(lv, 2))};
   };
   return t;

@@ -51,13 +51,13 @@ NodeType make_photo() {
       at::Tensor k = intensity / 256.0 * drive;
       return ops::sample_wrap(img, u + k * std::cos(2.0 * kPi * turns), v + k * std::sin(2.0 * kPi * turns));
     };
-    auto band = [&](const at::Tensor& a, const std::string& sfx, double turns) {
+    auto band = [&](const at::Tensor& a, const std::string& sfx, double first, double second) {
       at::Tensor size = c.f4("Mask_Size_" + sfx), precision = c.f4("Mask_Precision_" + sfx);
       at::Tensor g = ramp(1.0 - a * a, 1.0 - size, 1.0 - size * precision).expand({c.batch, 1, R, R});
       at::Tensor w = c.f4("Mask_Warping_" + sfx);
-      return dwarp(dwarp(g, w, turns), w, -turns);
+      return dwarp(dwarp(g, w, first), w, second);  // Directional Warps there and back
     };
-    at::Tensor cross = at::clamp(pyramid * at::maximum(band(av, "H", 0.25), band(au, "V", 0.0)), 0.0, 1.0);
+    at::Tensor cross = at::clamp(pyramid * at::maximum(band(av, "H", 0.25, -0.25), band(au, "V", 0.0, 0.5)), 0.0, 1.0);
     // Patches at the borders' midpoints (0.5, 0) and (0, 0.5), warped by the slope (Warp, intensity 0.24).
     at::Tensor bump = at::clamp(1.0 - 16.0 * au * au - 16.0 * av * av, 0.0, 1e9);
     at::Tensor patches = at::roll(bump, {half}, {2}) + at::roll(bump, {half}, {3});

@@ -55,8 +55,8 @@ TEST_CASE("hbao and ambient_occlusion_2: flat is open, a pit is occluded, deeper
 
 TEST_CASE("ambient_occlusion_2 follows Substance's construction on a flat height", "[nodes][normals_noises]") {
   // Flat: the blurred inverse plus the height is 1, remapped from 0.5: 1; no slope: the occlusion stays 1. Its
-  // blurred bands are 1 too: the fine band is add/sub(1 - 1 over 1, opacity 0.5) = 0.5, the middle one likewise,
-  // then the coarse band (1) over the middle at opacity e1 + 0.5 and the result over the fine at e2 + 0.5.
+  // blurred bands are 1 too: the fine and middle bands are add/sub(1 - 1 over 1, 0.5) = 0.5, and a band of 0.5
+  // blended add/sub over 1 leaves 1 whatever the opacity: flat stays open for every equalizer.
   auto flat = [](std::vector<double> eq, std::vector<double> lv) {
     Rig r(32);
     gray(r, "h", 0.3);
@@ -66,14 +66,10 @@ TEST_CASE("ambient_occlusion_2 follows Substance's construction on a flat height
     r.g.connect("h", "output", "x", "Source");
     return avg(r.run("x", "ambient_occlusion"));
   };
-  CHECK(flat({0, 0, 0}, {0, 0.5, 1}) == Approx(1.0).margin(1e-5));
-  // e1 = -0.5: the middle band stays 0.5; over the fine band (0.5) at opacity 0.5: 0.5.
-  CHECK(flat({0, -0.5, 0}, {0, 0.5, 1}) == Approx(0.5).margin(1e-5));
-  // e1 = -0.25: the middle band 0.75, over the fine band at opacity 0.5: 0.75.
-  CHECK(flat({0, -0.25, 0}, {0, 0.5, 1}) == Approx(0.75).margin(1e-5));
-  // levels: low 0.2, high 0.7 maps 0.5 to 0.6; mid 0.75 gives the gamma 1 + 8 x 0.5 = 5: 0.5^5.
-  CHECK(flat({0, -0.5, 0}, {0.2, 0.5, 0.7}) == Approx(0.6).margin(1e-5));
-  CHECK(flat({0, -0.5, 0}, {0.0, 0.75, 1.0}) == Approx(std::pow(0.5, 5.0)).margin(1e-5));
+  for (const std::vector<double>& eq : {std::vector<double>{0, 0, 0}, {-0.5, -0.5, 0.5}, {1, 1, -1}})
+    CHECK(flat(eq, {0, 0.5, 1}) == Approx(1.0).margin(1e-5));
+  // levels with the input range [0.2, 0.7] keep 1 at 1.
+  CHECK(flat({0, 0, 0}, {0.2, 0.5, 0.7}) == Approx(1.0).margin(1e-5));
 }
 
 }  // namespace mgtest::nodes_hbao

@@ -105,4 +105,22 @@ TEST_CASE("make_it_tile_photo covers the border with the tile's middle", "[nodes
   CHECK((outw - out).abs().max().item<double>() > 0.01);
 }
 
+TEST_CASE("make_it_tile_photo warps each band there and back along its own axis", "[nodes][filters]") {
+  // Horizontal stripes drive the warps with values that change along v only: the vertical band, warped along u
+  // by +k drive then -k drive, comes back exactly, so Mask_Warping_V changes nothing; the horizontal band,
+  // warped along v where the drive changes, moves.
+  auto run = [](const std::string& param, double warping) {
+    Rig r;
+    stripes(r, "s", 3, false);
+    Node& x = r.add("x", "make_it_tile_photo_grayscale");
+    x.params[param] = ParamValue::real(warping);
+    r.link("s", "x", "Source");
+    return r.run("x", "output", 64);
+  };
+  const double v = (run("Mask_Warping_V", 60.0) - run("Mask_Warping_V", 0.0)).abs().mean().item<double>();
+  const double h = (run("Mask_Warping_H", 60.0) - run("Mask_Warping_H", 0.0)).abs().mean().item<double>();
+  INFO("mean change: vertical band " << v << ", horizontal band " << h);
+  CHECK(v < 0.1 * h);  // only the two bilinear resamplings of the band are left
+}
+
 }  // namespace mgtest::nodes_tiling
