@@ -42,7 +42,7 @@ NodeType make_ambient_occlusion_2() {
   t.doc =
       "Ambient occlusion from a height map, as Substance's graph computes it: the inverted height blurred by "
       "spreading x 128 pixels at 256 px (Blur HQ), added to the height and remapped from 0.5, times itself plus "
-      "the slope (1 - the z of a normal map of intensity 16); then split into three frequency bands (the image "
+      "the slope (1 - the blue of a normal map of intensity 16); then split into three frequency bands (the image "
       "and its Blur HQ at half size by 2.2 px and at a quarter size by 3.3 px) and put back with the equalizer's "
       "gains (the low band's midtone (e0 + 1) / 2; the middle band over it, then the fine band over that, by "
       "add/sub blends of opacity e1 + 0.5 and e2 + 0.5); "
@@ -63,7 +63,7 @@ NodeType make_ambient_occlusion_2() {
     at::Tensor ao = levels(at::clamp(spread + h, -1e9, 1.0), half, half, one);
     const double k = 16.0 * static_cast<double>(c.res) / 256.0;
     at::Tensor dx = at::roll(h, {1}, {3}) - h, dy = at::roll(h, {1}, {2}) - h;
-    at::Tensor nz = at::rsqrt(1.0 + k * k * (dx * dx + dy * dy));
+    at::Tensor nz = at::rsqrt(1.0 + k * k * (dx * dx + dy * dy)) * 0.5 + 0.5;  // the normal map's blue
     ao = ao * at::clamp(ao + (1.0 - nz), -1e9, 1.0);
     const std::int64_t r1 = std::max<std::int64_t>(c.res / 2, 1), r2 = std::max<std::int64_t>(c.res / 4, 1);
     at::Tensor ao1 = blur_hq_filter(resized(ao, r1), at::full({}, 2.2, c.options()));
