@@ -153,15 +153,16 @@ TEST_CASE("a model records the graph format its parameters speak; older ones are
   const fs::path dir = mgtest::temp_path("_model");
   m.save(dir.string());
   std::string cfg = read_text((dir / "config.json").string());
-  REQUIRE(cfg.find("\"graph_format\": 2") != std::string::npos);
+  const std::string current = "\"graph_format\": " + std::to_string(kGraphFormatVersion);
+  REQUIRE(cfg.find(current) != std::string::npos);
   // A model saved before version 2 has no graph_format: it speaks version 1.
   std::string old = cfg;
-  old.replace(old.find("\"graph_format\": 2"), 17, "\"graph_fmt_\": 0");
+  old.replace(old.find(current), current.size(), "\"graph_fmt_\": 0");
   write_text_atomic((dir / "config.json").string(), old);
   Model v1 = Model::load(dir.string());
   CHECK(v1.graph_format() == 1);
   std::string future = cfg;
-  future.replace(future.find("\"graph_format\": 2"), 17, "\"graph_format\": 9");
+  future.replace(future.find(current), current.size(), "\"graph_format\": 9");
   write_text_atomic((dir / "config.json").string(), future);
   CHECK_THROWS_WITH(Model::load(dir.string()), Catch::Contains("graph format 9"));
   fs::remove_all(dir);
@@ -417,7 +418,9 @@ TEST_CASE("training writes a model, a log and a curve, and resumes", "[models]")
   {
     const std::string cfg_path = (out / "config.json").string(), cfg = read_text(cfg_path);
     std::string v1 = cfg;
-    v1.replace(v1.find("\"graph_format\": 2"), 17, "\"graph_format\": 1");
+    const std::string current = "\"graph_format\": " + std::to_string(kGraphFormatVersion);
+    REQUIRE(v1.find(current) != std::string::npos);
+    v1.replace(v1.find(current), current.size(), "\"graph_format\": 1");
     write_text_atomic(cfg_path, v1);
     CHECK_THROWS_WITH(train(ft), Catch::Contains("speaks graph format 1"));
     write_text_atomic(cfg_path, cfg);
