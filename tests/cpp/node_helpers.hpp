@@ -34,6 +34,18 @@ inline matgraph::Node& stripes(Rig& r, const std::string& id, int tiling, bool v
   return n;
 }
 
+/// A vertical step (`id`, a levels node over a ramp `id`_ramp): 0 on the left half of the columns, `height` on
+/// the right half, a second step at the wrap.
+inline matgraph::Node& step(Rig& r, const std::string& id, double height = 1.0) {
+  stripes(r, id + "_ramp", 1, true);
+  matgraph::Node& lv = r.add(id, "levels");
+  lv.params["levelinlow"] = matgraph::ParamValue::vec({0.4999, 0, 0, 0});
+  lv.params["levelinhigh"] = matgraph::ParamValue::vec({0.5, 1, 1, 1});
+  lv.params["levelouthigh"] = matgraph::ParamValue::vec({height, 1, 1, 1});
+  r.connect(id + "_ramp", id, "input1");
+  return lv;
+}
+
 /// Runs a one-input node on a constant grey value; the mean of its output.
 inline double on_gray(const std::string& type, double v, const std::string& slot,
                       std::map<std::string, matgraph::ParamValue> params = {}) {

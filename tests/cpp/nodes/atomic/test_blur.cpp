@@ -38,11 +38,7 @@ TEST_CASE("blur is a box of side 2 x intensity pixels whose end pixels count by 
        {std::tuple<double, double, double>{1.5, 1.0 / 3.0, 2.0 / 3.0}, {1.25, 0.3, 0.7}, {0.4, 0.0, 1.0}}) {
     INFO("intensity " << intensity);
     Rig r;
-    stripes(r, "ramp", 1, true);
-    Node& lv = r.add("step", "levels");
-    lv.params["levelinlow"] = ParamValue::vec({0.4999, 0, 0, 0});
-    lv.params["levelinhigh"] = ParamValue::vec({0.5, 1, 1, 1});
-    r.connect("ramp", "step", "input1");
+    step(r, "step");
     Node& b = r.add("b", "blur");
     b.params["intensity"] = ParamValue::real(intensity);
     r.connect("step", "b", "input1");

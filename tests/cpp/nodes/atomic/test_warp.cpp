@@ -20,12 +20,7 @@ TEST_CASE("warp reads the slope by backward differences, in UV units", "[nodes][
   const double h = 0.25, intensity = 2.0;
   Rig r;
   stripes(r, "ramp", 1, true);
-  stripes(r, "g_ramp", 1, true);
-  Node& g = r.add("g", "levels");
-  g.params["levelinlow"] = ParamValue::vec({0.4999, 0, 0, 0});
-  g.params["levelinhigh"] = ParamValue::vec({0.5, 1, 1, 1});
-  g.params["levelouthigh"] = ParamValue::vec({h, 1, 1, 1});
-  r.connect("g_ramp", "g", "input1");
+  step(r, "g", h);
   Node& w = r.add("w", "warp");
   w.params["intensity"] = ParamValue::real(intensity);
   r.connect("ramp", "w", "input1");

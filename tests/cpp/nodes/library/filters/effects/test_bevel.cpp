@@ -40,11 +40,7 @@ TEST_CASE("bevel: the ramp's reach is distance x 128 pixels at 256 px; the norma
   // 128 - j (j pixels from the nearest white one) is 1 - j / 6.4. distance -0.05: the white column 128 + j is
   // j + 1 pixels from the nearest black one, (j + 1) / 6.4 up to 1.
   Rig r;
-  stripes(r, "ramp", 1, true);
-  Node& lv = r.add("step", "levels");
-  lv.params["levelinlow"] = ParamValue::vec({0.4999, 0, 0, 0});
-  lv.params["levelinhigh"] = ParamValue::vec({0.5, 1, 1, 1});
-  r.connect("ramp", "step", "input1");
+  step(r, "step");
   for (double d : {0.05, -0.05}) {
     INFO("distance " << d);
     Node& b = r.add(d > 0 ? "out" : "in", "bevel");

@@ -14,16 +14,6 @@ namespace mgtest::nodes_edge_detect {
 using namespace matgraph;
 using mgtest::Rig;
 
-// A vertical step: 0 on columns [0, R/2), `height` on [R/2, R) (and a second step at the wrap).
-void step(Rig& r, const std::string& id, double height) {
-  stripes(r, id + "_ramp", 1, true);
-  Node& lv = r.add(id, "levels");
-  lv.params["levelinlow"] = ParamValue::vec({0.4999, 0, 0, 0});
-  lv.params["levelinhigh"] = ParamValue::vec({0.5, 1, 1, 1});
-  lv.params["levelouthigh"] = ParamValue::vec({height, 1, 1, 1});
-  r.connect(id + "_ramp", id, "input1");
-}
-
 at::Tensor detect(const std::function<void(Rig&)>& input, int res, double width, double roundness,
                   double tolerance = 0.0, bool invert = false) {
   Rig r;
