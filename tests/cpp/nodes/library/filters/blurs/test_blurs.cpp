@@ -73,11 +73,7 @@ TEST_CASE("blur_hq is four directional blurs in a row; highpass subtracts the bo
     Node& bl = r.add("bl", "blur");
     bl.params["intensity"] = ParamValue::real(5.0);
     r.link("n", "bl", "input1");
-    seal(r.g);
-    Evaluator ev(r.g);
-    EvalOptions o;
-    o.resolution = 64;
-    auto all = ev.evaluate_all(o);
+    auto all = r.all(64);
     at::Tensor want = quality == 0 ? all.at(a + ":output") : (all.at(a + ":output") + all.at(b + ":output")) * 0.5;
     CHECK((all.at("x:output") - want).abs().max().item<double>() < 1e-5);
     at::Tensor hp = at::clamp(all.at("n:output") - all.at("bl:output") + 0.5, 0.0, 1.0);

@@ -74,11 +74,7 @@ TEST_CASE("non_uniform_blur averages the image with copies moved to the points o
     x.params["Angle"] = ParamValue::real(k.angle);
     r.link("n", "x", "Source");
     r.link("white", "x", "Effect");
-    seal(r.g);
-    Evaluator ev(r.g);
-    EvalOptions o;
-    o.resolution = 64;
-    auto all = ev.evaluate_all(o);
+    auto all = r.all(64);
     const double total = k.weights[0] + k.weights[1] + k.weights[2];
     at::Tensor want = (all.at("n:output") * k.weights[0] + all.at("minus:output") * k.weights[1] +
                        all.at("plus:output") * k.weights[2]) /

@@ -44,11 +44,7 @@ std::pair<at::Tensor, at::Tensor> photo(const std::function<void(Node&)>& set = 
   Node& x = r.add("x", "make_it_tile_photo_grayscale");
   if (set) set(x);
   r.link("n", "x", "Source");
-  seal(r.g);
-  Evaluator ev(r.g);
-  EvalOptions o;
-  o.resolution = 64;
-  auto all = ev.evaluate_all(o);
+  auto all = r.all(64);
   return {all.at("n:output")[0][0], all.at("x:output")[0][0]};
 }
 
