@@ -14,9 +14,11 @@ NodeType make_distance() {
       "Distance: the shapes are the mask's pixels above 0.5. Without a source the output is a linear falloff, "
       "1 on the shapes to 0 at `distance` from them; with a source, every pixel takes the source's value at its "
       "nearest shape pixel (Voronoi-like cells), times the falloff (colour: its alpha) when combinedistance is set, "
-      "or the source itself beyond `distance` when not. Distances are periodic (the map tiles) and measured from "
-      "the shapes' edges (half a pixel beyond the last shape pixel centre). The distance field comes from the "
-      "thresholded mask, so the output is differentiable in `distance` and in the source, not in the mask.";
+      "or the source itself beyond `distance` when not. Distances are periodic (the map tiles) and measured, as "
+      "Substance does, between pixel centres: a pixel next to a shape is one pixel from it; a reach of a pixel or "
+      "less leaves the thresholded mask (or, with a source, the source alone or masked). The distance field comes "
+      "from the thresholded mask, so the output is differentiable in `distance` and in the source, not in the "
+      "mask.";
   t.inputs = {def::input("mask", SlotAccept::Gray, "Grayscale mask whose pixels above 0.5 are the shapes."),
               def::input("source", SlotAccept::Any, "Optional image whose values spread from the shapes.", false)};
   t.outputs = {def::output(OutputKindRule::FollowInputs, "Falloff (grayscale) or the spread source.")};
@@ -29,10 +31,14 @@ NodeType make_distance() {
     at::Tensor mask = c.in(0);
     ops::DistanceField df = ops::distance_transform_wrap(mask.detach() > 0.5);
     const double R = static_cast<double>(c.res);
-    // Distance from the shapes' edges in UV: a pixel next to a shape is half a pixel from its edge.
-    at::Tensor d = (at::clamp(df.distance - 0.5, 0.0, 1e9) / R).to(c.dtype);
-    at::Tensor reach = c.f4("distance") / 256.0;
-    at::Tensor fall = at::clamp(1.0 - d / at::clamp(reach, 1e-9, 1e9), 0.0, 1.0);
+    // Distances between pixel centres, in pixels; the reach in pixels at this resolution.
+    at::Tensor d = df.distance.to(c.dtype);
+    at::Tensor reach = c.f4("distance") * (R / 256.0);
+    at::Tensor shapes = (mask.detach() > 0.5).to(c.dtype);
+    // A reach of a pixel or less: the thresholded mask itself (nothing for none).
+    at::Tensor short_reach = reach <= 1.0;
+    at::Tensor fall = at::where(short_reach, shapes * (reach > 0.0).to(c.dtype),
+                                at::clamp(1.0 - d / at::clamp(reach, 1e-9, 1e9), 0.0, 1.0));
     if (!c.has(1)) {
       c.outputs = {fall};
       return;
@@ -44,7 +50,7 @@ NodeType make_distance() {
     at::Tensor spread = src.expand({B, C, c.res, c.res}).reshape({B, C, HW}).gather(2, idx).view({B, C, c.res, c.res});
     at::Tensor out;
     if (!c.b("combinedistance")) {
-      out = at::where(d >= reach, src, spread);
+      out = at::where(short_reach.logical_or(d >= reach), src, spread);
     } else if (C == 1) {
       out = spread * fall;
     } else {

@@ -45,22 +45,21 @@ TEST_CASE("distance: a single dot gives a radial linear falloff of the right rad
     CHECK(val(mask, 0, 64, 65) < 0.5);
     CHECK(val(f, 0, 64, 64) == Approx(1.0));
     const double reach = dist / 256.0 * res;  // in pixels at this resolution
-    // Along the row, pixel 64 + j is j pixels from the dot's last pixel, j - 0.5 from its edge.
+    // Along the row, pixel 64 + j is j pixels from the dot's last pixel (distances between pixel centres).
     int last = 0;
     for (int j = 1; j < 60; ++j) {
       const double fj = val(f, 0, 64, 64 + j);
-      CHECK(fj == Approx(std::clamp(1.0 - (j - 0.5) / reach, 0.0, 1.0)).margin(1e-5));
+      CHECK(fj == Approx(std::clamp(1.0 - j / reach, 0.0, 1.0)).margin(1e-5));
       if (fj > 0) last = j;
       // Radial: the same down the column, and to the left.
       CHECK(val(f, 0, 64 + j, 64) == Approx(fj).margin(1e-6));
       CHECK(val(f, 0, 63, 63 - j) == Approx(fj).margin(1e-6));
     }
-    // The falloff ends within a pixel of `distance` beyond the dot's edge.
-    CHECK(std::abs((last + 0.5) - reach) <= 1.0);
+    // The falloff ends within a pixel of `distance` beyond the dot.
+    CHECK(std::abs(last - reach) <= 1.0);
     // Diagonally the distance is Euclidean.
     for (int j : {3, 5})
-      CHECK(val(f, 0, 64 + j, 64 + j) ==
-            Approx(std::clamp(1.0 - (j * std::sqrt(2.0) - 0.5) / reach, 0.0, 1.0)).margin(1e-5));
+      CHECK(val(f, 0, 64 + j, 64 + j) == Approx(std::clamp(1.0 - j * std::sqrt(2.0) / reach, 0.0, 1.0)).margin(1e-5));
   }
 }
 
@@ -121,6 +120,28 @@ TEST_CASE("distance with a source: every pixel takes the source at its nearest s
     INFO("column " << x);
     CHECK(val(out, 0, 10, x) == Approx(val(ramp, 0, 10, near)).margin(1e-6));
   }
+}
+
+TEST_CASE("distance: a reach of a pixel or less leaves the thresholded mask", "[nodes][distance]") {
+  // At 128 px a distance of 2 at 256 px is one pixel: no falloff, the dot alone (1 on it, 0 beside it).
+  Rig r;
+  dot(r, "m");
+  Node& d = r.add("d", "distance");
+  d.params["distance"] = ParamValue::real(2.0);
+  r.connect("m", "d", "mask");
+  gray(r, "src", 0.7);
+  Node& s = r.add("s", "distance");
+  s.params["distance"] = ParamValue::real(2.0);
+  s.params["combinedistance"] = ParamValue::boolean(false);
+  r.connect("m", "s", "mask");
+  r.connect("src", "s", "source");
+  auto all = r.all(128);
+  at::Tensor f = all.at("d:output");
+  CHECK(val(f, 0, 64, 64) == Approx(1.0));
+  CHECK(val(f, 0, 64, 65) == Approx(0.0));
+  CHECK(at::equal(f, (all.at("m:output") > 0.5).to(f.scalar_type())));
+  // combine off: the source itself everywhere.
+  CHECK(at::allclose(all.at("s:output"), all.at("src:output").expand_as(all.at("s:output")), 1e-6, 1e-6));
 }
 
 }  // namespace mgtest::nodes_distance
