@@ -55,6 +55,17 @@ std::pair<at::Tensor, at::Tensor> gradient_wrap(const at::Tensor& img, bool sobe
   return {du, dv};
 }
 
+at::Tensor resample_wrap(const at::Tensor& img, std::int64_t res) {
+  auto [u, v] = uv_grid(res, img.options());
+  return sample_wrap(img, u, v);
+}
+
+at::Tensor nearest_site_values(const at::Tensor& img, const DistanceField& df) {
+  const std::int64_t B = df.nearest.size(0), C = img.size(1), H = img.size(2), W = img.size(3);
+  at::Tensor idx = df.nearest.view({B, 1, H * W}).expand({B, C, H * W});
+  return img.expand({B, C, H, W}).reshape({B, C, H * W}).gather(2, idx).view({B, C, H, W});
+}
+
 int auto_mip_level(const std::vector<double>& m, const std::vector<double>& offset, std::int64_t res) {
   const double r = std::max(std::hypot(m[0], m[2]), std::hypot(m[1], m[3]));
   int level = 0;

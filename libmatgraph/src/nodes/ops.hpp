@@ -34,6 +34,9 @@ at::Tensor box_mip(at::Tensor img, int levels);
 at::Tensor sample_mipped(const at::Tensor& img, const std::vector<int>& levels, const at::Tensor& su,
                          const at::Tensor& sv, bool bilinear = true);
 
+/// img resampled bilinearly, wrapping, at the pixel centres of a res x res grid (up- or downsampling).
+at::Tensor resample_wrap(const at::Tensor& img, std::int64_t res);
+
 /// Central-difference gradient in UV units (d/du, d/dv), wrapped. With sobel, smoothed across.
 std::pair<at::Tensor, at::Tensor> gradient_wrap(const at::Tensor& img, bool sobel = false);
 
@@ -107,6 +110,10 @@ struct DistanceField {
 /// Exact squared-distance transform (Felzenszwalb-Huttenlocher, separable, over three periods per
 /// line) of mask (B x 1 x H x W, true at the sites). Not differentiable: the mask is a set.
 DistanceField distance_transform_wrap(const at::Tensor& mask);
+
+/// Every pixel of img (B' x C x H x W, B' = 1 or the field's B) takes img's value at its nearest
+/// site of df: B x C x H x W. Differentiable in img.
+at::Tensor nearest_site_values(const at::Tensor& img, const DistanceField& df);
 
 /// Periodic Worley (cellular) noise: one feature point per cell of a cells x cells grid, jittered
 /// from the cell centre by jitter (B x 1, 0 = regular grid, 1 = anywhere in the cell) times seeded

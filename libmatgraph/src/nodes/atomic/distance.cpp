@@ -44,10 +44,8 @@ NodeType make_distance() {
       return;
     }
     at::Tensor src = c.in(1);
-    const std::int64_t C = src.size(1), HW = c.res * c.res;
-    const std::int64_t B = std::max(src.size(0), mask.size(0));
-    at::Tensor idx = df.nearest.view({mask.size(0), 1, HW}).expand({B, C, HW});
-    at::Tensor spread = src.expand({B, C, c.res, c.res}).reshape({B, C, HW}).gather(2, idx).view({B, C, c.res, c.res});
+    const std::int64_t C = src.size(1), B = std::max(src.size(0), mask.size(0));
+    at::Tensor spread = ops::nearest_site_values(src, df);
     at::Tensor out;
     if (!c.b("combinedistance")) {
       out = at::where(short_reach.logical_or(d >= reach), src, spread);

@@ -28,13 +28,6 @@ at::Tensor add_sub(const at::Tensor& fg, const at::Tensor& bg, const at::Tensor&
   return at::clamp(bg + (fg * 2.0 - 1.0) * at::clamp(opacity, 0.0, 1.0), 0.0, 1.0);
 }
 
-// Half the size (the mean of each 2 x 2 block: bilinear samples at the coarse pixel centres), or the image
-// sampled bilinearly, wrapping, at the pixel centres of a res x res grid.
-at::Tensor resized(const at::Tensor& img, std::int64_t res) {
-  auto [u, v] = ops::uv_grid(res, img.options());
-  return ops::sample_wrap(img, u, v);
-}
-
 NodeType make_ambient_occlusion_2() {
   NodeType t;
   t.name = "ambient_occlusion_2";
@@ -66,13 +59,13 @@ NodeType make_ambient_occlusion_2() {
     at::Tensor nz = at::rsqrt(1.0 + k * k * (dx * dx + dy * dy)) * 0.5 + 0.5;  // the normal map's blue
     ao = ao * at::clamp(ao + (1.0 - nz), -1e9, 1.0);
     const std::int64_t r1 = std::max<std::int64_t>(c.res / 2, 1), r2 = std::max<std::int64_t>(c.res / 4, 1);
-    at::Tensor ao1 = blur_hq_filter(resized(ao, r1), at::full({}, 2.2, c.options()));
-    at::Tensor ao2 = blur_hq_filter(resized(ao1, r2), at::full({}, 3.3, c.options()));
-    at::Tensor band0 = add_sub(resized(1.0 - ao1, c.res), ao, half);
-    at::Tensor band1 = add_sub(resized(1.0 - ao2, r1), ao1, half);
+    at::Tensor ao1 = blur_hq_filter(ops::resample_wrap(ao, r1), at::full({}, 2.2, c.options()));
+    at::Tensor ao2 = blur_hq_filter(ops::resample_wrap(ao1, r2), at::full({}, 3.3, c.options()));
+    at::Tensor band0 = add_sub(ops::resample_wrap(1.0 - ao1, c.res), ao, half);
+    at::Tensor band1 = add_sub(ops::resample_wrap(1.0 - ao2, r1), ao1, half);
     ao2 = levels(ao2, zero, (e(eq, 0) + 1.0) * 0.5, one);
-    band1 = add_sub(band1, resized(ao2, r1), e(eq, 1) + 0.5);
-    at::Tensor out = add_sub(band0, resized(band1, c.res), e(eq, 2) + 0.5);
+    band1 = add_sub(band1, ops::resample_wrap(ao2, r1), e(eq, 1) + 0.5);
+    at::Tensor out = add_sub(band0, ops::resample_wrap(band1, c.res), e(eq, 2) + 0.5);
     c.outputs = {levels(out, e(lv, 0), e(lv, 1), e(lv, 2))};
   };
   return t;

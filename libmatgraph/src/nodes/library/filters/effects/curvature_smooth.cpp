@@ -20,12 +20,6 @@ at::Tensor steps(const at::Tensor& rg, bool opengl) {
   return (at::clamp(bw, -0.5, 0.5) + at::clamp(fw, -0.5, 0.5)) * 0.5 + 0.5;
 }
 
-// img sampled bilinearly, wrapping, at the pixel centres of a res x res grid (upsampling).
-at::Tensor resized(const at::Tensor& img, std::int64_t res) {
-  auto [u, v] = ops::uv_grid(res, img.options());
-  return ops::sample_wrap(img, u, v);
-}
-
 // A 2^k px image padded circularly by 4 px on every side (Substance's low-frequency tiles).
 at::Tensor padded4(const at::Tensor& img) {
   const std::int64_t n = img.size(2);
@@ -53,7 +47,7 @@ at::Tensor curvature_smooth(const at::Tensor& normal, bool opengl) {
   for (std::size_t k = 0; k + 1 < mips.size(); ++k) {
     const at::Tensor& m = mips[mips.size() - 2 - k];
     at::Tensor f = steps(m, opengl);
-    out = at::clamp(resized(out, m.size(2)) + (f * 2.0 - 1.0) / static_cast<double>(k + 5), 0.0, 1.0);
+    out = at::clamp(ops::resample_wrap(out, m.size(2)) + (f * 2.0 - 1.0) / static_cast<double>(k + 5), 0.0, 1.0);
   }
   // The two channels combined: green + (2 red - 1) / 2.
   return at::clamp(out.narrow(1, 1, 1) + (out.narrow(1, 0, 1) * 2.0 - 1.0) * 0.5, 0.0, 1.0);
@@ -80,8 +74,8 @@ NodeType make_curvature_smooth() {
     if (p == c.res) {
       c.outputs = {curvature_smooth(c.in(0), opengl)};
     } else {
-      at::Tensor out = curvature_smooth(resized(c.in(0), p), opengl);
-      c.outputs = {p > c.res ? at::adaptive_avg_pool2d(out, {c.res, c.res}) : resized(out, c.res)};
+      at::Tensor out = curvature_smooth(ops::resample_wrap(c.in(0), p), opengl);
+      c.outputs = {p > c.res ? at::adaptive_avg_pool2d(out, {c.res, c.res}) : ops::resample_wrap(out, c.res)};
     }
   };
   return t;

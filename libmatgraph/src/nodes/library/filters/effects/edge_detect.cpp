@@ -46,11 +46,10 @@ Pair dilate(const Pair& m, const at::Tensor& reach_px) {
                      W = m.soft.size(3);
   at::Tensor soft = m.soft.expand({B, 1, H, W}).contiguous(), hard = m.hard.expand({B, 1, H, W}).contiguous();
   ops::DistanceField df = ops::distance_transform_wrap(hard.detach() > 0.5);
-  at::Tensor idx = df.nearest.view({B, 1, H * W});
-  auto spread = [&](const at::Tensor& t) { return t.reshape({B, 1, H * W}).gather(2, idx).view({B, 1, H, W}); };
   at::Tensor dist = df.distance.to(soft.scalar_type());
   at::Tensor w = at::clamp((reach_px - dist) / 0.05, 0.0, 1.0);
-  return {soft + (spread(soft) - soft) * w, at::where(dist < reach_px, spread(hard), hard)};
+  return {soft + (ops::nearest_site_values(soft, df) - soft) * w,
+          at::where(dist < reach_px, ops::nearest_site_values(hard, df), hard)};
 }
 
 // ceil(r), continuous: it rises from k to k + 1 over (k, k + 0.01] and is flat elsewhere.
