@@ -14,11 +14,12 @@ set(MATGRAPH_SOURCES
   src/sbs/xml_limits.cpp
   src/losses/loss.cpp src/losses/random_net.cpp src/losses/swd.cpp src/losses/vgg.cpp
   src/optim/optimizer.cpp src/optim/param_space.cpp src/optim/perturb.cpp src/optim/search.cpp
-  src/encode/encoder.cpp src/encode/texture_descriptor.cpp
-  src/dataset/augment.cpp src/dataset/build.cpp src/dataset/caption.cpp src/dataset/cleanup.cpp src/dataset/merge.cpp
+  src/encode/encoder.cpp src/encode/learned_encoder.cpp src/encode/learned_net.cpp src/encode/prompt_words.cpp
+  src/encode/texture_descriptor.cpp
+  src/dataset/augment.cpp src/dataset/build.cpp src/dataset/caption.cpp src/dataset/caption_vocabulary.cpp src/dataset/cleanup.cpp src/dataset/merge.cpp
   src/dataset/reader.cpp src/dataset/sources.cpp src/dataset/split.cpp
   src/sequence/delinearize.cpp src/sequence/linearize.cpp src/sequence/vocabulary.cpp
-  src/models/layers.cpp src/models/model.cpp src/models/model_files.cpp src/models/networks.cpp src/models/train.cpp
+  src/models/encoder_train.cpp src/models/layers.cpp src/models/model.cpp src/models/model_files.cpp src/models/networks.cpp src/models/train.cpp
   src/models/training_data.cpp
   src/sampling/edge_sampler.cpp src/sampling/generate.cpp src/sampling/node_sampler.cpp src/sampling/nucleus.cpp
   src/sampling/param_sampler.cpp src/sampling/prefix.cpp src/sampling/sampler.cpp)
@@ -69,6 +70,16 @@ if(EXISTS ${MATGRAPH_DEFAULT_MODEL_DIR}/config.json AND EXISTS ${MATGRAPH_DEFAUL
 else()
   message(STATUS "matgraph: no default model in ${MATGRAPH_DEFAULT_MODEL_DIR}; Model::default_model() will throw")
 endif()
+# The learned encoder's default weights, embedded the same way.
+set(MATGRAPH_DEFAULT_ENCODER_FILE ${CMAKE_CURRENT_SOURCE_DIR}/data/encoders/learned.safetensors)
+if(EXISTS ${MATGRAPH_DEFAULT_ENCODER_FILE})
+  set_source_files_properties(src/encode/learned_encoder.cpp PROPERTIES
+    COMPILE_DEFINITIONS "MATGRAPH_DEFAULT_ENCODER_FILE=\"${MATGRAPH_DEFAULT_ENCODER_FILE}\""
+    OBJECT_DEPENDS "${MATGRAPH_DEFAULT_ENCODER_FILE}"
+    SKIP_PRECOMPILE_HEADERS ON)
+else()
+  message(STATUS "matgraph: no learned encoder weights in ${MATGRAPH_DEFAULT_ENCODER_FILE}; make_encoder(\"learned\") needs a weights file")
+endif()
 target_include_directories(matgraph PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
@@ -98,7 +109,7 @@ endif()
 
 # The command-line tool.
 add_executable(matgraph_cli
-  cli/commands.cpp cli/commands_dataset.cpp cli/commands_generate.cpp cli/commands_optimize.cpp cli/commands_sbs.cpp
+  cli/commands.cpp cli/commands_dataset.cpp cli/commands_encoder.cpp cli/commands_retrieve.cpp cli/commands_generate.cpp cli/commands_optimize.cpp cli/commands_sbs.cpp
   cli/commands_train.cpp cli/main.cpp cli/progress.cpp)
 matgraph_target_defaults(matgraph_cli)
 set_target_properties(matgraph_cli PROPERTIES OUTPUT_NAME matgraph)

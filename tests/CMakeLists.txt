@@ -56,7 +56,7 @@ matgraph_node_tests(library/patterns
 add_executable(matgraph_tests
   cpp/support.cpp cpp/test_main.cpp cpp/test_core.cpp
   cpp/test_dataset.cpp cpp/test_encode.cpp cpp/test_eval.cpp cpp/test_graph.cpp cpp/test_io.cpp cpp/test_losses.cpp
-  cpp/test_models.cpp cpp/test_optim.cpp cpp/test_render.cpp cpp/test_sbs.cpp cpp/test_sequence.cpp
+  cpp/test_learned_encoder.cpp cpp/test_models.cpp cpp/test_optim.cpp cpp/test_render.cpp cpp/test_sbs.cpp cpp/test_sequence.cpp
   ${MATGRAPH_NODE_TESTS})
 matgraph_target_defaults(matgraph_tests)
 target_link_libraries(matgraph_tests PRIVATE matgraph Catch2::Catch2 fmt::fmt)

@@ -46,21 +46,61 @@ std::vector<std::string> paths(const std::vector<std::filesystem::path>& v) {
 }  // namespace
 
 void bind_dataset(py::module_& m) {
+  auto weights_arg = [](py::object w) {
+    matgraph::EncoderOptions o;
+    if (!w.is_none()) o.weights = py::module_::import("os").attr("fspath")(w).cast<std::string>();
+    return o;
+  };
   m.def(
       "encode",
-      [](py::object images, const std::string& encoder) {
+      [weights_arg](py::object images, const std::string& encoder, py::object weights) {
         at::Tensor t;
         if (py::isinstance<py::str>(images) || py::hasattr(images, "__fspath__"))
           t = matgraph::read_image(py::module_::import("os").attr("fspath")(images).cast<std::string>());
         else if (THPVariable_Check(images.ptr())) t = THPVariable_Unpack(images.ptr());
         else throw py::type_error("encode: expected an image path or a torch.Tensor (B x 3 x H x W or 3 x H x W)");
-        auto enc = matgraph::make_encoder(encoder);
+        auto enc = matgraph::make_encoder(encoder, weights_arg(weights));
         py::gil_scoped_release nogil;
         return enc->encode(t);
       },
-      py::arg("images"), py::arg("encoder") = "texture",
+      py::arg("images"), py::arg("encoder") = "texture", py::arg("weights") = py::none(),
       "Condition vectors (B x dim, float32) of images (B x 3 x H x W or 3 x H x W, sRGB in [0, 1]) or of\n"
-      "an image file. 'texture' is the weight-free default (translation invariant, robust to lighting).");
+      "an image file. 'texture' is the weight-free default (translation invariant, robust to lighting);\n"
+      "'learned' the image-text encoder (unit vectors; weights: a file, None: the built-in ones).");
+  m.def(
+      "encode_text",
+      [weights_arg](py::object texts, py::object weights) {
+        std::vector<std::string> t;
+        if (py::isinstance<py::str>(texts)) t.push_back(texts.cast<std::string>());
+        else t = texts.cast<std::vector<std::string>>();
+        auto enc = matgraph::make_encoder("learned", weights_arg(weights));
+        py::gil_scoped_release nogil;
+        return enc->encode_text(t);
+      },
+      py::arg("texts"), py::arg("weights") = py::none(),
+      "Learned-encoder embeddings (B x 256, unit length) of a text prompt or a list of them, in the space of\n"
+      "encode(images, 'learned'). EvalError for a prompt with no usable words or bytes that are not UTF-8.");
+  m.def(
+      "prior",
+      [weights_arg](py::object texts, const std::string& target, py::object weights) {
+        std::vector<std::string> t;
+        if (py::isinstance<py::str>(texts)) t.push_back(texts.cast<std::string>());
+        else t = texts.cast<std::vector<std::string>>();
+        auto enc = matgraph::make_encoder("learned", weights_arg(weights));
+        py::gil_scoped_release nogil;
+        return enc->prior(t, target);
+      },
+      py::arg("texts"), py::arg("target") = "texture", py::arg("weights") = py::none(),
+      "The learned encoder's prior: condition vectors of the `target` encoder predicted from text prompts.");
+  m.def("prompt_words", &matgraph::prompt_words, py::arg("text"),
+        "The words of a text prompt as the learned encoder reads them (EvalError for an unusable prompt).");
+  m.def(
+      "cosine_similarities",
+      [](const at::Tensor& q, const at::Tensor& k) {
+        py::gil_scoped_release nogil;
+        return matgraph::cosine_similarities(q, k);
+      },
+      py::arg("queries"), py::arg("keys"), "Cosine similarities between rows: Q x K.");
   m.def("encoder_names", &matgraph::encoder_names, "The encoder names matgraph.encode accepts.");
   m.def(
       "retrieval_recall",
@@ -191,6 +231,7 @@ void bind_dataset(py::module_& m) {
             out["condition"] = s.condition;
             out["image"] = s.image;
             out["caption"] = s.caption;
+            out["captions"] = s.captions;
             out["base_id"] = s.base_id;
             out["topology_id"] = s.topology_id;
             out["split"] = s.split;
@@ -208,7 +249,16 @@ void bind_dataset(py::module_& m) {
             return d.conditions();
           },
           "Every condition vector of the split, N x dim.")
-      .def("base_ids", &matgraph::Dataset::base_ids, "The base graph id of every sample of the split.");
+      .def("base_ids", &matgraph::Dataset::base_ids, "The base graph id of every sample of the split.")
+      .def("topology_ids", &matgraph::Dataset::topology_ids, "The topology id of every sample of the split.")
+      .def("captions", &matgraph::Dataset::captions, "The captions of every sample of the split (a list each).")
+      .def(
+          "images",
+          [](const matgraph::Dataset& d) {
+            py::gil_scoped_release nogil;
+            return d.images();
+          },
+          "Every stored render of the split, N x 3 x S x S uint8.");
 }
 
 }  // namespace matgraph_py

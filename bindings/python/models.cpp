@@ -74,6 +74,59 @@ void bind_models(py::module_& m) {
       });
 
   m.def(
+      "train_encoder",
+      [](const std::filesystem::path& data, const std::filesystem::path& out, int steps, int batch, double lr,
+         double image_image_weight, double prior_weight, int image_size, int validations, bool resume,
+         std::uint64_t seed, py::object progress) {
+        matgraph::EncoderTrainOptions o;
+        o.data = data.string();
+        o.out = out.string();
+        o.steps = steps;
+        o.batch = batch;
+        o.lr = lr;
+        o.image_image_weight = image_image_weight;
+        o.prior_weight = prior_weight;
+        o.config.image_size = image_size;
+        o.validations = validations;
+        o.resume = resume;
+        o.seed = seed;
+        o.threads = matgraph::num_threads();
+        if (!progress.is_none())
+          o.progress = [progress](const matgraph::EncoderTrainProgress& p) {
+            py::gil_scoped_acquire gil;
+            py::dict d;
+            d["step"] = p.step;
+            d["steps"] = p.steps;
+            d["loss"] = p.loss;
+            d["elapsed_s"] = p.seconds;
+            py::object r = progress(d);
+            return r.is_none() || r.cast<bool>();
+          };
+        matgraph::EncoderTrainReport r;
+        {
+          py::gil_scoped_release nogil;
+          r = matgraph::train_encoder(o);
+        }
+        py::dict d;
+        d["steps"] = r.steps;
+        d["seconds"] = r.seconds;
+        d["final_train_loss"] = r.final_train_loss;
+        d["final_val_loss"] = r.final_val_loss;
+        d["val_text_recall"] = r.val_text_recall;
+        d["weights"] = r.weights;
+        d["log_csv"] = r.log_csv;
+        d["loss_png"] = r.loss_png;
+        d["cancelled"] = r.cancelled;
+        return d;
+      },
+      py::arg("data"), py::arg("out"), py::kw_only(), py::arg("steps") = 1500, py::arg("batch") = 128,
+      py::arg("lr") = 2e-3, py::arg("image_image_weight") = 1.0, py::arg("prior_weight") = 1.0,
+      py::arg("image_size") = 64, py::arg("validations") = 10, py::arg("resume") = false, py::arg("seed") = 0,
+      py::arg("progress") = py::none(),
+      "Trains the learned image-text encoder on a dataset (its renders, captions and condition vectors) into\n"
+      "`out` (weights.safetensors, train_log.csv, loss.png); resumable. progress(dict) returning False stops.\n"
+      "Returns a dict of the run's figures.");
+  m.def(
       "train",
       [](const std::filesystem::path& data, const std::filesystem::path& out, const std::string& model, int epochs,
          std::optional<int> node_epochs, std::optional<int> edge_epochs, std::optional<int> param_epochs, int batch,
@@ -206,15 +259,24 @@ void bind_models(py::module_& m) {
       "are sampled), 'structure' (nodes and edges: new parameters) or 'all'.");
 
   auto gen = [](py::object image, int n, py::object model, std::uint64_t seed, int resolution, double top_p,
-                int attempts, int batch, int candidates, double guidance, double param_guidance) {
+                int attempts, int batch, int candidates, double guidance, double param_guidance, py::object text,
+                const std::string& rank, py::object encoder_weights) {
     std::unique_ptr<Model> own;
     const Model& mm = model_arg(model, own);
-    at::Tensor img;
+    matgraph::Prompt prompt;
     if (!image.is_none()) {
-      img = image_arg(image, "image");
-      if (img.dim() == 4 && img.size(0) == 1) img = img[0];
+      prompt.image = image_arg(image, "image");
+      if (prompt.image.dim() == 4 && prompt.image.size(0) == 1) prompt.image = prompt.image[0];
+    }
+    if (!text.is_none()) {
+      if (!py::isinstance<py::str>(text)) throw py::type_error("generate: text must be a str");
+      prompt.text = text.cast<std::string>();
+      if (prompt.text.empty()) throw matgraph::EvalError("text prompt: the prompt is empty");
     }
     matgraph::GenerateOptions o;
+    o.rank = rank;
+    if (!encoder_weights.is_none())
+      o.encoder_weights = py::module_::import("os").attr("fspath")(encoder_weights).cast<std::string>();
     o.count = n;
     o.seed = seed;
     o.resolution = resolution;
@@ -226,14 +288,15 @@ void bind_models(py::module_& m) {
     o.guidance = guidance;
     o.param_guidance = param_guidance;
     py::gil_scoped_release nogil;
-    return matgraph::generate(mm, img, o);
+    return matgraph::generate(mm, prompt, o);
   };
   m.def(
       "generate",
       [gen](py::object image, int n, py::object model, std::uint64_t seed, int resolution, double top_p, int attempts,
-            int batch, int candidates, double guidance, double param_guidance) {
-        matgraph::GenerateResult r =
-            gen(image, n, model, seed, resolution, top_p, attempts, batch, candidates, guidance, param_guidance);
+            int batch, int candidates, double guidance, double param_guidance, py::object text, const std::string& rank,
+            py::object encoder_weights) {
+        matgraph::GenerateResult r = gen(image, n, model, seed, resolution, top_p, attempts, batch, candidates,
+                                         guidance, param_guidance, text, rank, encoder_weights);
         py::list out;
         for (auto& g : r.materials) out.append(py::cast(std::move(g.graph)));
         return out;
@@ -241,18 +304,22 @@ void bind_models(py::module_& m) {
       py::arg("image") = py::none(), py::kw_only(), py::arg("n") = 30, py::arg("model") = py::none(),
       py::arg("seed") = 0, py::arg("resolution") = 256, py::arg("top_p") = 0.9, py::arg("attempts") = 0,
       py::arg("batch") = 32, py::arg("candidates") = 0, py::arg("guidance") = matgraph::GenerateOptions{}.guidance,
-      py::arg("param_guidance") = matgraph::GenerateOptions{}.param_guidance,
+      py::arg("param_guidance") = matgraph::GenerateOptions{}.param_guidance, py::arg("text") = py::none(),
+      py::arg("rank") = "auto", py::arg("encoder_weights") = py::none(),
       "Generates n valid material graphs for an image prompt (path or 3 x H x W tensor in [0, 1]; None:\n"
       "unconditional), closest to the prompt first: the n closest of `candidates` usable ones (0: 2 n with\n"
       "a prompt, n without). model: None (the default), a folder or a matgraph.Model. guidance: classifier-free\n"
       "guidance weight of the structure with a prompt (1: plain conditional sampling), param_guidance that of\n"
-      "the parameters (negative: the same as guidance).");
+      "the parameters (negative: the same as guidance). text: a text prompt instead of the image (read by the\n"
+      "learned encoder). rank: 'auto', 'embedding' (learned-encoder cosine), 'descriptor' (condition-vector\n"
+      "distance) or 'combined'. encoder_weights: the learned encoder's weights file (None: built in).");
   m.def(
       "generate_materials",
       [gen](py::object image, int n, py::object model, std::uint64_t seed, int resolution, double top_p, int attempts,
-            int batch, int candidates, double guidance, double param_guidance) {
-        matgraph::GenerateResult r =
-            gen(image, n, model, seed, resolution, top_p, attempts, batch, candidates, guidance, param_guidance);
+            int batch, int candidates, double guidance, double param_guidance, py::object text, const std::string& rank,
+            py::object encoder_weights) {
+        matgraph::GenerateResult r = gen(image, n, model, seed, resolution, top_p, attempts, batch, candidates,
+                                         guidance, param_guidance, text, rank, encoder_weights);
         py::list mats;
         for (auto& g : r.materials) {
           py::dict d;
@@ -260,6 +327,8 @@ void bind_models(py::module_& m) {
           d["maps"] = from_maps(g.maps);
           d["render"] = g.render;
           d["distance"] = g.distance;
+          d["descriptor_distance"] = g.descriptor_distance;
+          d["embedding_similarity"] = g.embedding_similarity;
           d["sample"] = g.sample;
           mats.append(d);
         }
@@ -271,12 +340,15 @@ void bind_models(py::module_& m) {
         d["invalid_reasons"] = r.invalid_reasons;
         d["sample_seconds"] = r.sample_seconds;
         d["evaluate_seconds"] = r.evaluate_seconds;
+        d["rank"] = r.rank;
+        d["condition"] = r.condition.defined() ? py::cast(r.condition) : py::none();
         return d;
       },
       py::arg("image") = py::none(), py::kw_only(), py::arg("n") = 30, py::arg("model") = py::none(),
       py::arg("seed") = 0, py::arg("resolution") = 256, py::arg("top_p") = 0.9, py::arg("attempts") = 0,
       py::arg("batch") = 32, py::arg("candidates") = 0, py::arg("guidance") = matgraph::GenerateOptions{}.guidance,
-      py::arg("param_guidance") = matgraph::GenerateOptions{}.param_guidance,
+      py::arg("param_guidance") = matgraph::GenerateOptions{}.param_guidance, py::arg("text") = py::none(),
+      py::arg("rank") = "auto", py::arg("encoder_weights") = py::none(),
       "Like generate, with every material's maps, render and descriptor distance, and the sampling counts.");
   m.def(
       "check_generated",

@@ -31,6 +31,10 @@ void add_dataset_command(CLI::App& app);
 
 /// Registers `train --data DIR -o MODEL_DIR [--model M] [--epochs E] [--batch B] [--lr LR] [--resume] ...`.
 void add_train_command(CLI::App& app);
+/// Registers `encoder train --data DIR -o DIR [--steps N] [--batch B] [--resume] ...`.
+void add_encoder_command(CLI::App& app);
+/// Registers `retrieve (--image IMG | --text T) --data DS -n K -o DIR`.
+void add_retrieve_command(CLI::App& app);
 /// Registers `generate [--image IMG] [-n N] [--model DIR] [--seed S] -o DIR`.
 void add_generate_command(CLI::App& app);
 

@@ -8,6 +8,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/progress.hpp"
+#include "matgraph/encode.hpp"
 #include "matgraph/io.hpp"
 #include "matgraph/sampling.hpp"
 
@@ -19,7 +20,7 @@ namespace fs = std::filesystem;
 using json = nlohmann::ordered_json;
 
 struct GenerateArgs {
-  std::string image, model, out;
+  std::string image, text, model, out, rank = "auto", encoder_weights;
   int n = 30, res = 256, attempts = 0, batch = 32, candidates = 0;
   std::uint64_t seed = 0;
   double top_p = 0.9;
@@ -40,6 +41,8 @@ GenerateOptions generate_options(const GenerateArgs& a) {
   o.max_attempts = a.attempts;
   o.candidates = a.candidates;
   o.batch = a.batch;
+  o.rank = a.rank;
+  o.encoder_weights = a.encoder_weights;
   return o;
 }
 
@@ -48,6 +51,8 @@ void write_generated(const GenerateArgs& a, const GenerateResult& r, const at::T
   fs::create_directories(a.out);
   json summary;
   summary["prompt"] = a.image.empty() ? json(nullptr) : json(a.image);
+  summary["text"] = a.text.empty() ? json(nullptr) : json(a.text);
+  summary["rank"] = r.rank.empty() ? json(nullptr) : json(r.rank);
   summary["model"] = a.model.empty() ? "default" : a.model;
   summary["seed"] = a.seed;
   summary["sampled"] = r.sampled;
@@ -61,6 +66,10 @@ void write_generated(const GenerateArgs& a, const GenerateResult& r, const at::T
     tiles.push_back(resize_image(prompt.narrow(0, 0, 3), a.res));
     labels.push_back("prompt");
     shows.push_back(a.image);
+  } else if (!a.text.empty()) {
+    tiles.push_back(text_card(a.text, a.res));
+    labels.push_back("text prompt");
+    shows.push_back("results.json#text");
   }
   for (std::size_t i = 0; i < r.materials.size(); ++i) {
     const GeneratedMaterial& g = r.materials[i];
@@ -68,6 +77,8 @@ void write_generated(const GenerateArgs& a, const GenerateResult& r, const at::T
     save_material((fs::path(a.out) / folder).string(), g.graph, g.maps, g.render);
     json e = {{"rank", i + 1}, {"folder", folder}, {"sample", g.sample}, {"nodes", g.graph.nodes().size()}};
     if (g.distance >= 0) e["distance"] = g.distance;
+    if (g.descriptor_distance >= 0) e["descriptor_distance"] = g.descriptor_distance;
+    if (g.embedding_similarity >= -1.5) e["embedding_similarity"] = g.embedding_similarity;
     summary["materials"].push_back(e);
     tiles.push_back(g.render);
     labels.push_back(g.distance >= 0 ? fmt::format("#{} d={:.3g}", i + 1, g.distance) : fmt::format("#{}", i + 1));
@@ -86,19 +97,24 @@ void run_generate(const GenerateArgs& a) {
   std::unique_ptr<Model> own;
   if (!a.model.empty()) own = std::make_unique<Model>(Model::load(a.model));
   const Model& model = own ? *own : Model::default_model();
+  if (!a.image.empty() && !a.text.empty()) throw Error("give --image or --text, not both");
   at::Tensor prompt;
   if (!a.image.empty()) prompt = read_image(a.image);
+  if (!a.text.empty()) prompt_words(a.text);  // a clear error before the model loads
   install_interrupt_handler();
   auto line = std::make_shared<ProgressLine>(a.quiet);
   GenerateOptions o = generate_options(a);
-  const auto [wanted, total] = generate_budget(o, prompt.defined());
+  const auto [wanted, total] = generate_budget(o, prompt.defined() || !a.text.empty());
   o.progress = [line, wanted = wanted, total = total](int valid, int sampled) {
     line->show(fmt::format("generate {} {}/{} usable, {} sampled (at most {})",
                            bar(static_cast<double>(valid) / wanted), valid, wanted, sampled, total),
                true);
     return !g_interrupted.load();
   };
-  GenerateResult r = generate(model, prompt, o);
+  Prompt p;
+  p.image = prompt;
+  p.text = a.text;
+  GenerateResult r = generate(model, p, o);
   line->finish();
   write_generated(a, r, prompt);
   std::cout << fmt::format(
@@ -117,10 +133,17 @@ void run_generate(const GenerateArgs& a) {
 
 void add_generate_command(CLI::App& app) {
   auto a = std::make_shared<GenerateArgs>();
-  auto* cmd = app.add_subcommand("generate",
-                                 "Generate material graphs for an image prompt, or unconditionally without --image");
+  auto* cmd =
+      app.add_subcommand("generate", "Generate material graphs for an image or text prompt, or unconditionally");
   cmd->add_option("--image", a->image,
-                  "Prompt image (any format OpenImageIO reads); omit for unconditional generation");
+                  "Prompt image (any format OpenImageIO reads); omit both prompts for unconditional generation");
+  cmd->add_option("--text", a->text, "Text prompt (\"weathered red bricks\"), read by the learned encoder");
+  cmd->add_option("--rank", a->rank,
+                  "Ranking against the prompt: learned-embedding cosine, condition-vector distance, both, or auto")
+      ->check(CLI::IsMember({"auto", "embedding", "descriptor", "combined"}))
+      ->capture_default_str();
+  cmd->add_option("--encoder-weights", a->encoder_weights,
+                  "Weights of the learned encoder (default: the ones built into the library)");
   cmd->add_option("-n,--count", a->n, "Materials to write (valid ones)")
       ->check(CLI::Range(1, 10000))
       ->capture_default_str();

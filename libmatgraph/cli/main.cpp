@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
   matgraph::cli::add_optimize_command(app);
   matgraph::cli::add_dataset_command(app);
   matgraph::cli::add_train_command(app);
+  matgraph::cli::add_encoder_command(app);
+  matgraph::cli::add_retrieve_command(app);
   matgraph::cli::add_generate_command(app);
   app.parse_complete_callback([&] { matgraph::set_num_threads(threads); });
   try {

@@ -21,7 +21,7 @@ class Dataset(torch.utils.data.Dataset):
     """The samples of one split ("train", "val" or "all") of a dataset folder.
 
     ``ds[i]`` is a dict with ``graph`` (a :class:`matgraph.Graph`), ``condition`` (float32 tensor of
-    the encoder's length), ``image`` (3 x S x S render in [0, 1]), ``caption``, ``base_id``,
+    the encoder's length), ``image`` (3 x S x S render in [0, 1]), ``caption``, ``captions``, ``base_id``,
     ``topology_id``, ``split``, ``variant`` (the switch choices), ``variation`` and ``id``.
     The reader opens lazily in each process, so the object pickles into DataLoader workers.
     """
@@ -64,6 +64,18 @@ class Dataset(torch.utils.data.Dataset):
     def base_ids(self) -> List[str]:
         """The base graph of every sample of the split."""
         return self._open().base_ids()
+
+    def topology_ids(self) -> List[str]:
+        """The topology id of every sample of the split."""
+        return self._open().topology_ids()
+
+    def captions(self) -> List[List[str]]:
+        """Every sample's captions (the first is ``caption``; older datasets: one each)."""
+        return self._open().captions()
+
+    def images(self) -> torch.Tensor:
+        """Every stored render of the split, N x 3 x S x S uint8."""
+        return self._open().images()
 
     @property
     def counts(self) -> Dict[str, int]:

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "matgraph/core.hpp"
+#include "matgraph/encode.hpp"
 #include "matgraph/graph.hpp"
 
 namespace matgraph {
@@ -176,6 +177,20 @@ MATGRAPH_API std::string colour_words(double r, double g, double b);
 /// "weathered red brick wall, bricks; dark red and grey; rough, bumpy; running bond, mortar".
 MATGRAPH_API std::string caption(const BaseGraph& base, const Maps& maps, std::int64_t index = 0);
 
+/// Up to `count` captions of one sample (batch item `index` of `maps`, whose graph is
+/// `variation`), drawn deterministically from `seed` out of the vocabulary of docs/dataset.md
+/// ("Captions"): the first is caption(); the others combine a synonym of the category ("masonry"
+/// for bricks), colour words, finish words (glossy, rough, metallic, worn, ...), structure words
+/// read from the graph's node types and the base graph's tags (tiles, planks, weave, cracks,
+/// scratches, spots, veins, grain, ...) and a scale word from the albedo's spectrum.
+MATGRAPH_API std::vector<std::string> captions(const BaseGraph& base, const Graph& variation, const Maps& maps,
+                                               std::int64_t index, std::uint64_t seed, int count = 5);
+/// The caption words for a category ("bricks": "brick wall", "bricks", "masonry", ...); "other"'s
+/// for an unknown one.
+MATGRAPH_API const std::vector<std::string>& caption_category_words(const std::string& category);
+/// Structure words of a graph's node types ("brick_generator": "bricks", "cells_2": "cells", ...).
+MATGRAPH_API std::vector<std::string> graph_structure_words(const Graph& g);
+
 // ---------------------------------------------------------------------------------------------
 // Building, merging, reading
 // ---------------------------------------------------------------------------------------------
@@ -242,6 +257,7 @@ MATGRAPH_API DatasetCounts merge_datasets(const std::vector<std::string>& shards
 struct DatasetSample {
   std::string id;                                             ///< "<base_id>/<variation>"
   std::string base_id, topology_id, split, caption, variant;  ///< variant: the switch choices
+  std::vector<std::string> captions;                          ///< every caption (the first is `caption`)
   int variation = 0;
   Graph graph;
   at::Tensor condition;  ///< dim, float32
@@ -265,6 +281,16 @@ class MATGRAPH_API Dataset {
   /// Every condition vector of the split, N x dim, and the matching base ids.
   at::Tensor conditions() const;
   std::vector<std::string> base_ids() const;
+  /// Every stored render of the split, N x 3 x S x S uint8 (N x 3 x 0 x 0 when empty).
+  at::Tensor images() const;
+  /// The captions of every sample (datasets built before several captions were stored: one each).
+  std::vector<std::vector<std::string>> captions() const;
+  /// The topology id of every sample.
+  std::vector<std::string> topology_ids() const;
+  /// `encoder`'s vectors of every stored render of the split (N x dim float32), computed once and
+  /// kept in DIR/embeddings/<encoder>-<weights hash>-<split>.safetensors (recomputed when that file
+  /// is missing, unreadable or of another size; a read-only folder only loses the cache).
+  at::Tensor embeddings(const Encoder& encoder) const;
 
  private:
   struct Impl;

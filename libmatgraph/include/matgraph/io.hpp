@@ -52,6 +52,10 @@ MATGRAPH_API at::Tensor contact_sheet(const std::vector<at::Tensor>& images, int
                                       const std::vector<std::string>& labels = {},
                                       std::vector<SheetTile>* layout = nullptr);
 
+/// A size x size picture of a text (a text prompt's tile on a contact sheet): the words wrapped
+/// onto lines, near-black on light grey (no text without a font; a warning is logged then).
+MATGRAPH_API at::Tensor text_card(const std::string& text, int size);
+
 /// Writes a material to `dir` (created if needed): basecolor, normal, roughness, metallic (defaults
 /// where missing), height where present, and `render` if defined, as NAME.EXT; batch item `index`.
 /// `render` is 3 x R x R (one image) or B x 3 x R x R (the batch of the maps, or 1) at the maps'

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "matgraph/core.hpp"
+#include "matgraph/encode.hpp"
 #include "matgraph/sequence.hpp"
 
 namespace matgraph {
@@ -246,5 +247,51 @@ struct TrainReport {
 /// a missing or empty dataset, a dataset encoded with another encoder than the model's, or
 /// `resume` without a saved state.
 MATGRAPH_API TrainReport train(const TrainOptions& opts);
+
+// ---------------------------------------------------------------------------------------------
+// The learned image-text encoder
+// ---------------------------------------------------------------------------------------------
+
+struct EncoderTrainProgress {
+  std::int64_t step = 0, steps = 0;
+  double loss = 0.0, seconds = 0.0;
+};
+
+/// Settings of train_encoder.
+struct EncoderTrainOptions {
+  std::string data;  ///< dataset folder (its renders, captions and condition vectors)
+  std::string out;   ///< folder for weights.safetensors, train_log.csv, loss.png, train_state.safetensors
+  int steps = 1500;
+  int batch = 128;   ///< images per step: batch / 2 base graphs, two samples of each
+  double lr = 2e-3;  ///< AdamW peak (warm-up over 5 %, cosine decay to 10 %)
+  double weight_decay = 0.05;
+  double clip = 1.0;
+  double image_image_weight = 1.0;  ///< of the image-image term (two samples of one base graph)
+  double prior_weight = 1.0;        ///< of the prior's regression of the condition vectors
+  int validations = 10;             ///< validations (and saves) over the run
+  bool resume = false;              ///< continue from out/train_state.safetensors (same settings)
+  std::uint64_t seed = 0;
+  int threads = 0;                                            ///< intra-op threads for this call (0: keep the caller's)
+  LearnedEncoderConfig config;                                ///< sizes (the prior's target is the dataset's encoder)
+  std::function<bool(const EncoderTrainProgress&)> progress;  ///< false stops (resumable)
+};
+
+struct EncoderTrainReport {
+  std::int64_t steps = 0;
+  double seconds = 0.0, final_train_loss = -1.0, final_val_loss = -1.0;
+  double val_text_recall = -1.0;  ///< text -> image recall@1 by base graph on held-out renders
+  std::string weights, log_csv, loss_png;
+  bool cancelled = false;
+};
+
+/// Trains the learned encoder (make_encoder("learned", {weights})) on a dataset: symmetric
+/// InfoNCE between augmented renders and one of their captions, InfoNCE between two samples of
+/// the same base graph (the embedding follows structure, not only colour), and the prior
+/// regressing the dataset's condition vectors from the text embedding. Augmentations move the
+/// renders towards photographs: crops of 35-100 %, 90-degree rotations, flips, light intensity,
+/// direction and vignetting, white balance, saturation, contrast, gamma, blur, resolution loss,
+/// noise. Deterministic for a seed; resumable. Error for a missing dataset or one with fewer than
+/// two base graphs, or `resume` without a saved state.
+MATGRAPH_API EncoderTrainReport train_encoder(const EncoderTrainOptions& opts);
 
 }  // namespace matgraph

@@ -98,23 +98,45 @@ struct GenerateOptions {
   int batch = 32;
   int resolution = 256;       ///< of the returned maps and renders
   int rank_resolution = 128;  ///< of the check and of the renders compared with the prompt
+  /// How candidates are ranked against a prompt:
+  ///  - "embedding": cosine in the learned encoder's space between the prompt (image or text) and
+  ///    each render (the seed's CLIP ranking; needs the learned encoder);
+  ///  - "descriptor": squared distance of the model's condition vectors (image prompts: the
+  ///    prompt's own; text prompts: the prior's prediction);
+  ///  - "combined": the sum of each candidate's places in both orders (ties: embedding);
+  ///  - "auto" (default): "embedding" when the learned encoder is available, else "descriptor".
+  std::string rank = "auto";
+  /// Weights of the learned encoder used for text prompts and embedding ranking ("": embedded).
+  std::string encoder_weights;
   /// Called after each sampled batch with (usable so far, sampled so far); false stops early.
   std::function<bool(int valid, int sampled)> progress;
+};
+
+/// A prompt: an image (3 x H x W sRGB in [0, 1], any size >= 16 px), a text, or neither
+/// (unconditional). Both at once is an error.
+struct Prompt {
+  at::Tensor image;
+  std::string text;
+  bool empty() const { return !image.defined() && text.empty(); }
 };
 
 /// A generated material.
 struct GeneratedMaterial {
   Graph graph;
   Maps maps;
-  at::Tensor render;        ///< 3 x R x R
-  double distance = -1.0;   ///< squared descriptor distance to the prompt (-1 without a prompt)
-  std::int64_t sample = 0;  ///< index among the sampled graphs
+  at::Tensor render;                   ///< 3 x R x R
+  double distance = -1.0;              ///< the ranking's score, lower is closer (-1 without a prompt)
+  double descriptor_distance = -1.0;   ///< squared distance of condition vectors (-1: not computed)
+  double embedding_similarity = -2.0;  ///< cosine to the prompt in the learned space (-2: not computed)
+  std::int64_t sample = 0;             ///< index among the sampled graphs
 };
 
 struct GenerateResult {
   std::vector<GeneratedMaterial> materials;      ///< closest to the prompt first (sampling order without one)
   int sampled = 0, invalid = 0, candidates = 0;  ///< candidates: usable graphs ranked
   std::vector<std::string> invalid_reasons;      ///< one per invalid sample
+  std::string rank;                              ///< the ranking used ("" without a prompt)
+  at::Tensor condition;                          ///< the condition the model sampled with (1 x dim; undefined: none)
   double sample_seconds = 0.0, evaluate_seconds = 0.0;
 };
 
@@ -125,5 +147,13 @@ MATGRAPH_API std::pair<int, int> generate_budget(const GenerateOptions& opts, bo
 /// Generates materials for an image prompt (3 x H x W sRGB in [0, 1], any size >= 16 px; undefined
 /// for unconditional generation) with the model's encoder. EvalError for a bad image.
 MATGRAPH_API GenerateResult generate(const Model& model, const at::Tensor& image, const GenerateOptions& opts = {});
+/// The same for an image or text prompt. A text prompt conditions the model through the learned
+/// encoder: its text embedding when the model is conditioned on the learned encoder, else the
+/// learned encoder's prior into the model's condition space. EvalError for an unusable prompt
+/// (an empty text, text that is not UTF-8, a bad image, both at once); ModelError when no
+/// encoder can read the prompt for this model.
+MATGRAPH_API GenerateResult generate(const Model& model, const Prompt& prompt, const GenerateOptions& opts = {});
+/// "auto", "embedding", "descriptor", "combined"; Error naming them otherwise.
+MATGRAPH_API void check_rank_name(const std::string& rank);
 
 }  // namespace matgraph

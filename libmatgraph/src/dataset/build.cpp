@@ -393,7 +393,10 @@ class UnitBuilder {
       line["split"] = pr.val ? "val" : "train";
       line["variant"] = pr.variant;
       line["variation"] = v;
-      line["caption"] = caption(*u.base, maps, i);
+      auto caps = captions(*u.base, vars[static_cast<std::size_t>(i)], maps, i,
+                           core_detail::mix(o_.seed, core_detail::fnv1a(line["id"].get<std::string>())));
+      line["caption"] = caps.front();
+      line["captions"] = caps;
       line["graph"] = json::parse(vars[static_cast<std::size_t>(i)].to_json());
       (pr.val ? s.lines_val : s.lines_train).push_back(std::move(line));
       (pr.val ? s.cond_val : s.cond_train).push_back(cond.narrow(0, static_cast<std::int64_t>(j), 1));

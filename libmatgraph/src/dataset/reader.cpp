@@ -1,6 +1,7 @@
 // Reading a dataset folder: the manifest, then parts on demand (a small cache of recent ones).
 #include <ATen/ATen.h>
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <deque>
@@ -15,6 +16,18 @@ namespace matgraph {
 namespace fs = std::filesystem;
 using json = nlohmann::ordered_json;
 using namespace dataset_detail;
+
+namespace {
+std::vector<std::string> captions_of_line(const json& line) {
+  std::vector<std::string> out;
+  if (line.contains("captions") && line["captions"].is_array())
+    for (const auto& c : line["captions"])
+      if (c.is_string()) out.push_back(c.get<std::string>());
+  if (out.empty() && line.contains("caption") && line["caption"].is_string())
+    out.push_back(line["caption"].get<std::string>());
+  return out;
+}
+}  // namespace
 
 struct Dataset::Impl {
   fs::path dir;
@@ -63,6 +76,25 @@ struct Dataset::Impl {
   }
   std::int64_t row_of(const UnitRef& r, std::int64_t offset) const {
     return split == "val" ? r.train + offset : offset;
+  }
+  // Calls f with the parsed line of every sample of the split, in order.
+  template <class F>
+  void each_line(F&& f) const {
+    for (std::size_t u = 0; u < units.size(); ++u) {
+      const auto& r = units[u];
+      if (r.count == 0) continue;
+      auto l = load(u);
+      for (std::int64_t k = 0; k < r.count; ++k) {
+        const std::int64_t row = row_of(r, k);
+        json line;
+        try {
+          line = json::parse(l->lines[static_cast<std::size_t>(row)]);
+        } catch (const std::exception& e) {
+          throw ParseError(fmt::format("dataset part '{}' line {}: {}", r.file, row + 1, e.what()));
+        }
+        f(line);
+      }
+    }
   }
 };
 
@@ -135,6 +167,7 @@ DatasetSample Dataset::at(std::int64_t i) const {
   s.topology_id = line.value("topology_id", "");
   s.split = line.value("split", "");
   s.caption = line.value("caption", "");
+  s.captions = captions_of_line(line);
   s.variant = line.value("variant", "");
   s.variation = line.value("variation", 0);
   s.graph = Graph::from_json(line.at("graph").dump());
@@ -158,6 +191,63 @@ at::Tensor Dataset::conditions() const {
 std::vector<std::string> Dataset::base_ids() const {
   std::vector<std::string> out;
   for (const auto& r : impl_->units) out.insert(out.end(), static_cast<std::size_t>(r.count), r.base_id);
+  return out;
+}
+
+at::Tensor Dataset::images() const {
+  std::vector<at::Tensor> rows;
+  for (std::size_t u = 0; u < impl_->units.size(); ++u) {
+    const auto& r = impl_->units[u];
+    if (r.count == 0) continue;
+    auto l = impl_->load(u);
+    rows.push_back(l->image.narrow(0, impl_->row_of(r, 0), r.count));
+  }
+  if (rows.empty()) return at::zeros({0, 3, 0, 0}, at::kByte);
+  return at::cat(rows, 0);
+}
+
+std::vector<std::vector<std::string>> Dataset::captions() const {
+  std::vector<std::vector<std::string>> out;
+  impl_->each_line([&](const json& line) { out.push_back(captions_of_line(line)); });
+  return out;
+}
+
+std::vector<std::string> Dataset::topology_ids() const {
+  std::vector<std::string> out;
+  impl_->each_line([&](const json& line) { out.push_back(line.value("topology_id", "")); });
+  return out;
+}
+
+at::Tensor Dataset::embeddings(const Encoder& encoder) const {
+  const std::string hash = encoder.weights_hash().empty() ? std::string("fixed") : encoder.weights_hash();
+  const fs::path file =
+      impl_->dir / "embeddings" / fmt::format("{}-{}-{}.safetensors", encoder.name(), hash, impl_->split);
+  std::error_code ec;
+  if (fs::exists(file, ec)) {
+    try {
+      SafeTensors st = read_safetensors(file.string());
+      auto it = st.tensors.find("embeddings");
+      if (it != st.tensors.end() && it->second.dim() == 2 && it->second.size(0) == impl_->total &&
+          it->second.size(1) == encoder.dim())
+        return it->second.to(at::kFloat);
+    } catch (const Error& e) {
+      logger()->warn("dataset: recomputing the embeddings cache '{}' ({})", file.string(), e.what());
+    }
+  }
+  at::Tensor imgs = images();
+  std::vector<at::Tensor> rows;
+  for (std::int64_t s = 0; s < imgs.size(0); s += 64) {
+    const std::int64_t n = std::min<std::int64_t>(64, imgs.size(0) - s);
+    rows.push_back(encoder.encode(imgs.narrow(0, s, n).to(at::kFloat) / 255.0));
+  }
+  at::Tensor out = rows.empty() ? at::zeros({0, encoder.dim()}, at::kFloat) : at::cat(rows, 0).contiguous();
+  try {
+    fs::create_directories(file.parent_path());
+    write_safetensors(file.string(), {{"embeddings", out}},
+                      {{"encoder", encoder.name()}, {"weights_hash", encoder.weights_hash()}, {"split", impl_->split}});
+  } catch (const std::exception& e) {
+    logger()->warn("dataset: could not keep the embeddings in '{}' ({})", file.string(), e.what());
+  }
   return out;
 }
 

@@ -150,4 +150,34 @@ at::Tensor bar_chart(const std::vector<std::pair<std::string, double>>& bars, co
   return img;
 }
 
+at::Tensor text_card(const std::string& text, int size) {
+  if (size < 16) throw Error("text_card: size must be at least 16");
+  at::Tensor img = at::full({3, size, size}, 0.92f);
+  const int font = std::max(10, size / 16);
+  const std::size_t width = static_cast<std::size_t>(std::max(6, (size - 12) * 2 / font));  // characters per line
+  std::vector<std::string> lines;
+  std::string line, word;
+  auto push_word = [&] {
+    if (word.empty()) return;
+    if (!line.empty() && line.size() + 1 + word.size() > width) {
+      lines.push_back(line);
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + word;
+    word.clear();
+  };
+  for (char c : text.substr(0, 2000)) {
+    if (c == ' ' || c == '\n' || c == '\t') push_word();
+    else word += c;
+  }
+  push_word();
+  if (!line.empty()) lines.push_back(line);
+  std::vector<std::tuple<int, int, std::string>> texts;
+  const int step = font + font / 3;
+  for (std::size_t i = 0; i < lines.size() && static_cast<int>(i + 1) * step + 8 < size; ++i)
+    texts.emplace_back(6, 6 + static_cast<int>(i + 1) * step - font / 4, lines[i]);
+  io_detail::draw_text(img, texts, font, "text card");
+  return img;
+}
+
 }  // namespace matgraph
