@@ -65,8 +65,9 @@ def check_sheet_tile(sheet, tile, picture, what):
         ((), 64),
         (("--image", REPO / "examples" / "prompts" / "bricks_photo.png"), 64),
         (("--image", REPO / "examples" / "prompts" / "bricks_photo.png"), 128),  # renders kept from the ranking pass
+        (("--text", "weathered red bricks"), 64),
     ],
-    ids=["unconditional", "image", "image-rank-res"],
+    ids=["unconditional", "image", "image-rank-res", "text"],
 )
 def test_generate_writes_colour_renders_of_its_graphs(cli, tmp_path, args, res):
     out = tmp_path / "gen"
@@ -82,6 +83,9 @@ def test_generate_writes_colour_renders_of_its_graphs(cli, tmp_path, args, res):
     for tile in tiles:
         if tile["shows"] in renders:
             check_sheet_tile(sheet, tile, renders[tile["shows"]], f"the render of {tile['shows']}")
+        elif args[0] == "--text":
+            assert tile["label"] == "text prompt" and tile["shows"] == "results.json#text"
+            assert results["text"] == args[1] and results["rank"] == "embedding"
         else:
             assert tile["label"] == "prompt" and pathlib.Path(tile["shows"]) == args[1]
             check_sheet_tile(sheet, tile, matgraph.read_image(tile["shows"]), "the prompt")
