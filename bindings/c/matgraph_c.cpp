@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <new>
@@ -619,10 +620,12 @@ MG_API mg_generate_params mg_generate_default_params(void) {
   return p;
 }
 
-MG_API mg_status mg_generate(const mg_model* model, const float* prompt_hwc, int32_t width, int32_t height,
-                             int32_t channels, const mg_generate_params* params, mg_graph** graphs, size_t graphs_cap,
-                             size_t* count_out, double* distances) {
-  constexpr const char* fn = "mg_generate";
+namespace {
+
+// The checks and the call shared by mg_generate and mg_generate_text.
+mg_status generate_common(const char* fn, const mg_model* model, const matgraph::Prompt& prompt_in,
+                          const std::function<void(matgraph::Prompt&)>& make_prompt, const mg_generate_params* params,
+                          mg_graph** graphs, size_t graphs_cap, size_t* count_out, double* distances) {
   if (count_out) *count_out = 0;
   return guard(
       fn,
@@ -643,16 +646,8 @@ MG_API mg_status mg_generate(const mg_model* model, const float* prompt_hwc, int
           fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: top_p must be in (0, 1]", fn));
         if (params->resolution < 16 || params->resolution > 4096 || (params->resolution & (params->resolution - 1)))
           fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: resolution must be a power of two from 16 to 4096", fn));
-        at::Tensor prompt;
-        if (prompt_hwc) {
-          if (width < 16 || height < 16 || width > 65536 || height > 65536)
-            fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: prompt size {} x {} outside 16..65536", fn, width, height));
-          if (channels != 3 && channels != 4)
-            fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: channels must be 3 or 4, got {}", fn, channels));
-          prompt = at::from_blob(const_cast<float*>(prompt_hwc), {height, width, channels}, at::kFloat)
-                       .permute({2, 0, 1})
-                       .clone();
-        }
+        matgraph::Prompt prompt = prompt_in;
+        make_prompt(prompt);
         const matgraph::ScopedNumThreads threads(params->threads);  // for this call only
         const matgraph::Model& m = model ? *model->model : matgraph::Model::default_model();
         matgraph::GenerateOptions o;
@@ -677,4 +672,43 @@ MG_API mg_status mg_generate(const mg_model* model, const float* prompt_hwc, int
         return MG_OK;
       },
       MG_ERR_EVAL);
+}
+
+}  // namespace
+
+MG_API mg_status mg_generate(const mg_model* model, const float* prompt_hwc, int32_t width, int32_t height,
+                             int32_t channels, const mg_generate_params* params, mg_graph** graphs, size_t graphs_cap,
+                             size_t* count_out, double* distances) {
+  constexpr const char* fn = "mg_generate";
+  return generate_common(
+      fn, model, {},
+      [&](matgraph::Prompt& p) {
+        if (!prompt_hwc) return;
+        if (width < 16 || height < 16 || width > 65536 || height > 65536)
+          fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: prompt size {} x {} outside 16..65536", fn, width, height));
+        if (channels != 3 && channels != 4)
+          fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: channels must be 3 or 4, got {}", fn, channels));
+        p.image = at::from_blob(const_cast<float*>(prompt_hwc), {height, width, channels}, at::kFloat)
+                      .permute({2, 0, 1})
+                      .clone();
+      },
+      params, graphs, graphs_cap, count_out, distances);
+}
+
+MG_API mg_status mg_generate_text(const mg_model* model, const char* text, const mg_generate_params* params,
+                                  mg_graph** graphs, size_t graphs_cap, size_t* count_out, double* distances) {
+  constexpr const char* fn = "mg_generate_text";
+  return generate_common(
+      fn, model, {},
+      [&](matgraph::Prompt& p) {
+        require(text, fn, "text");
+        const std::size_t len = strnlen(text, matgraph::kMaxPromptBytes + 1);
+        p.text.assign(text, std::min(len, matgraph::kMaxPromptBytes));
+        try {
+          matgraph::prompt_words(p.text);
+        } catch (const matgraph::EvalError& e) {
+          fail(MG_ERR_INVALID_ARGUMENT, fmt::format("{}: {}", fn, e.what()));
+        }
+      },
+      params, graphs, graphs_cap, count_out, distances);
 }

@@ -825,9 +825,32 @@ static void test_generate(void) {
   if (n == 1) mg_graph_free(out[0]);
   CHECK(mg_generate(model, prompt, 8, 8, 3, &gp, out, 3, &n, NULL) == MG_ERR_INVALID_ARGUMENT);
   CHECK(n == 0);
+  /* Text prompts. */
+  {
+    mg_status st = mg_generate_text(model, "red brick wall", &gp, out, 3, &n, dist);
+    if (st == MG_ERR_MODEL) {
+      printf("no learned encoder in this build: %s\n", mg_last_error());
+    } else {
+      CHECK(st == MG_OK);
+      CHECK(n == 2);
+      for (i = 0; i < n; ++i) {
+        CHECK(out[i] != NULL && mg_graph_validate(out[i]) == MG_OK);
+        CHECK(dist[i] >= 0.0 && dist[i] <= 2.0);
+        mg_graph_free(out[i]);
+      }
+      CHECK(n < 2 || dist[0] <= dist[1]);
+      CHECK(mg_generate_text(model, "   ", &gp, out, 3, &n, NULL) == MG_ERR_INVALID_ARGUMENT);
+      CHECK(strstr(mg_last_error(), "empty") != NULL);
+      CHECK(n == 0);
+      CHECK(mg_generate_text(model, "red \xff bricks", &gp, out, 3, &n, NULL) == MG_ERR_INVALID_ARGUMENT);
+      CHECK(strstr(mg_last_error(), "UTF-8") != NULL);
+      CHECK(mg_generate_text(model, NULL, &gp, out, 3, &n, NULL) == MG_ERR_INVALID_ARGUMENT);
+    }
+  }
   gp.struct_version = 77;
   CHECK(mg_generate(model, prompt, 48, 48, 3, &gp, out, 3, &n, NULL) == MG_ERR_INVALID_ARGUMENT);
   CHECK(strstr(mg_last_error(), "struct_version") != NULL);
+  CHECK(mg_generate_text(model, "bricks", &gp, out, 3, &n, NULL) == MG_ERR_INVALID_ARGUMENT);
   free(prompt);
   mg_model_free(model);
 }
