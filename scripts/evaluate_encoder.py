@@ -126,6 +126,8 @@ def main():
     ap.add_argument("data")
     ap.add_argument("--weights", default=None, help="learned encoder weights (default: built in)")
     ap.add_argument("--max-val", type=int, default=600, help="validation samples used at most")
+    ap.add_argument("--encoders", default="texture,learned", help="comma-separated")
+    ap.add_argument("--no-robustness", action="store_true")
     ap.add_argument("--out", default=None)
     a = ap.parse_args()
     torch.manual_seed(0)
@@ -146,12 +148,12 @@ def main():
     report = {"data": a.data, "train_samples": len(tr_cat), "val_samples": len(sel),
               "val_categories": sorted(set(va_cat)), "encoders": {}}
     base_queries = va_img.float() / 255.0
-    for enc in ("texture", "learned"):
+    for enc in a.encoders.split(","):
         keys = encode_batched(tr_img, enc, a.weights)
         q = encode_batched(base_queries, enc, a.weights)
         p1, p5 = precisions(similarity(q, keys, enc), va_cat, tr_cat)
         r = {"image_image_p1": mean_se(p1), "image_image_p5": mean_se(p5), "robustness": {}}
-        for name, f in changes(gen).items():
+        for name, f in ({} if a.no_robustness else changes(gen)).items():
             qc = encode_batched(f(base_queries).contiguous(), enc, a.weights)
             c1, _ = precisions(similarity(qc, keys, enc), va_cat, tr_cat)
             if enc == "learned":

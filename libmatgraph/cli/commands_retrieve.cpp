@@ -32,7 +32,8 @@ void run_retrieve(const RetrieveArgs& a) {
   at::Tensor prompt, query;
   if (!a.image.empty()) {
     prompt = read_image(a.image);
-    query = enc->encode(prompt.narrow(0, 0, std::min<std::int64_t>(3, prompt.size(0))).unsqueeze(0));
+    if (prompt.size(0) < 3) prompt = prompt.narrow(0, 0, 1).expand({3, -1, -1}).contiguous();  // grey
+    query = enc->encode(prompt.narrow(0, 0, 3).unsqueeze(0));
   } else {
     query = enc->encode_text({a.text});
   }

@@ -258,4 +258,11 @@ TEST_CASE("text prompts through generation; bad prompts and rankings are clear e
   Prompt img;
   img.image = at::full({3, 64, 64}, std::nan(""));
   CHECK_THROWS_AS(generate(m, img, o), EvalError);
+  img.image = at::rand({3, 1, 1});
+  CHECK_THROWS_WITH(generate(m, img, o), Catch::Contains("at least 16"));
+  // A grey prompt (with or without alpha) is read as colour.
+  img.image = render_of("marble", 64)[0].mean(0, true);
+  CHECK(generate(m, img, o).materials.size() == 2);
+  img.image = at::cat({img.image, at::ones_like(img.image)}, 0);
+  CHECK(generate(m, img, o).materials.size() == 2);
 }

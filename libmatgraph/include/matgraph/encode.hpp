@@ -70,7 +70,7 @@ MATGRAPH_API std::unique_ptr<Encoder> make_encoder(const std::string& name = "te
 /// The names make_encoder accepts.
 MATGRAPH_API const std::vector<std::string>& encoder_names();
 
-/// The words of a text prompt as the learned encoder reads them: NFC-free lowercase ASCII letters
+/// The words of a text prompt as the learned encoder reads them: ASCII letters (lowercased)
 /// and digits (other UTF-8 characters are kept inside words), split at everything else; at most
 /// kMaxPromptWords words are used (a longer prompt is cut there) and at most kMaxPromptBytes bytes
 /// are read. EvalError for bytes that are not UTF-8, and for a prompt with no word (empty, blank,

@@ -79,10 +79,13 @@ GenerateResult generate(const Model& m, const Prompt& pr, const GenerateOptions&
   at::Tensor prompt, prompt_embedding;  // condition (1 x dim) and learned embedding (1 x D)
   if (pr.image.defined()) {
     const at::Tensor& image = pr.image;
-    if (image.dim() != 3 || (image.size(0) != 3 && image.size(0) != 4) || image.size(1) < 16 || image.size(2) < 16)
-      throw EvalError(fmt::format("generate: the prompt must be a 3 x H x W image of at least 16 px, got {}",
-                                  fmt::join(image.sizes(), "x")));
-    at::Tensor img = image.to(at::kFloat).narrow(0, 0, 3).unsqueeze(0);
+    if (image.dim() != 3 || image.size(0) < 1 || image.size(0) > 4 || image.size(1) < 16 || image.size(2) < 16)
+      throw EvalError(
+          fmt::format("generate: the prompt must be a C x H x W image (C = 1 to 4) of at least 16 x 16 px, got {}",
+                      fmt::join(image.sizes(), "x")));
+    // Grey (and grey + alpha) prompts are read as colour; alpha is ignored.
+    at::Tensor img = image.size(0) < 3 ? image.narrow(0, 0, 1).to(at::kFloat).expand({3, -1, -1}).unsqueeze(0)
+                                       : image.to(at::kFloat).narrow(0, 0, 3).unsqueeze(0);
     if (!at::isfinite(img).all().item<bool>()) throw EvalError("generate: the prompt image has non-finite values");
     prompt = encoder->encode(img);  // 1 x dim
     if (learned) prompt_embedding = learned->encode(img);
