@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The main job on the bundled defaults: set-up if needed, then generate material graphs for a
 # bundled photo-like prompt (examples/prompts/bricks_photo.png) with the model built into the
-# library: every graph with its maps and render, ranked by the learned encoder's embedding cosine
-# to the prompt, and a contact sheet with the prompt beside the ranked results; then fit the best
+# library: every graph with its maps and render, ranked by the learned encoder and the condition
+# vectors together, and a contact sheet with the prompt beside the ranked results; then fit the best
 # graph's parameters to the prompt by gradient descent (the seed's generate -> rank -> optimise
 # loop); and generate from a text prompt too.
 set -euo pipefail

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Trains the built-in model from scratch on this machine (docs/model-card.md records the run):
 # builds the dataset from the research corpus, the base graphs and the example graphs (resumable),
-# then trains the node, edge and parameter models, and installs the result as the default model
-# (rebuild afterwards to embed it: ninja -C build).
+# then trains the node, edge and parameter models, and installs the result as the default model;
+# then the learned encoder the same way (rebuild afterwards to embed both: ninja -C build).
 #   bash scripts/train_default.sh [DATASET_DIR] [MODEL_DIR]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -33,3 +33,10 @@ fi
 mkdir -p libmatgraph/data/models/default
 cp "$MODEL/config.json" "$MODEL/weights.safetensors" libmatgraph/data/models/default/
 echo "train_default: installed $MODEL as libmatgraph/data/models/default (rebuild to embed it)"
+# The learned image-text encoder (docs/encoder.md): its own dataset with 128 px stored renders (the
+# training crops need the detail), then 2,000 steps (12 min on this machine).
+"$MG" dataset build --sources "$CORPUS" libmatgraph/data/base_graphs examples/graphs --out "${DS}_encoder" \
+  --variations 48 --res 128 --image-res 128 --jobs 2
+"$MG" encoder train --data "${DS}_encoder" --out "${MODEL}_encoder" --steps 2000 --batch 128 --validations 20
+PYTHONPATH="$BUILD_DIR/python" /usr/bin/python3 scripts/install_encoder.py "${MODEL}_encoder/weights.safetensors"
+echo "train_default: installed the learned encoder (rebuild to embed it)"

@@ -364,10 +364,10 @@ MG_API mg_generate_params mg_generate_default_params(void);
  * unconditionally when `prompt_hwc` is NULL. Only valid graphs are returned (they validate and
  * evaluate to finite maps that are not all constant), closest to the prompt first. Stores up to
  * `graphs_cap` new graph handles in `graphs` (release each with mg_graph_free()) and their number
- * in *count_out; `distances` (may be NULL) receives each graph's distance to the prompt under the
- * ranking, lower is closer: 1 - the cosine of learned-encoder embeddings when the library holds the
- * learned encoder (it does by default), else the squared condition-vector distance; -1 without a
- * prompt. Fewer than params->count graphs is not an error: compare *count_out.
+ * in *count_out; `distances` (may be NULL) receives each graph's score under the ranking, lower is
+ * closer: with the learned encoder (built in by default) the sum of the graph's places (0 = first)
+ * in the order by condition-vector distance and in the order by learned-embedding cosine, else the
+ * squared condition-vector distance; -1 without a prompt. Fewer than params->count graphs is not an error: compare *count_out.
  * Returns MG_ERR_INVALID_ARGUMENT for NULL or bad arguments, MG_ERR_MODEL for a model that is not
  * fully trained.
  */
@@ -379,6 +379,7 @@ MG_API mg_status mg_generate(const mg_model* model, const float* prompt_hwc, int
  * The same for a text prompt (NUL-terminated UTF-8, "weathered red bricks"; at most 100,000 bytes
  * are read), read by the learned encoder: the model is conditioned through the encoder's prior and
  * the candidates are ranked by the cosine of their renders' embeddings to the text's. Returns
+ * `distances` receives 1 - each graph's cosine to the text. Returns
  * MG_ERR_INVALID_ARGUMENT for a NULL, empty or blank text, one without words, or bytes that are not
  * UTF-8 (mg_last_error() names the problem), MG_ERR_MODEL when the library has no learned encoder.
  */

@@ -1,6 +1,8 @@
 """The learned image-text encoder from Python: text embeddings, the prior, prompt errors, text
 prompts in generate, and encoder training on a small dataset."""
+import json
 import pathlib
+import subprocess
 
 import pytest
 import torch
@@ -72,3 +74,29 @@ def test_train_encoder_small(tmp_path):
     assert seen == [1, 2, 3] and r["steps"] == 3 and not r["cancelled"]
     e = matgraph.encode(d.images()[:2].float() / 255, "learned", weights=r["weights"])
     assert e.shape == (2, 256)
+
+
+@needs_builtin
+def test_cli_encoder_train_and_retrieve(cli, tmp_path):
+    ds = tmp_path / "ds"
+    matgraph.build_dataset([REPO / "examples" / "graphs"], ds, variations=3, res=32, image_res=32, jobs=1,
+                           val_fraction=0.3)
+    enc = tmp_path / "enc"
+    subprocess.run([str(cli), "encoder", "train", "--data", str(ds), "-o", str(enc), "--steps", "2", "--batch", "8",
+                    "--image-size", "32", "-q"], check=True, capture_output=True)
+    assert (enc / "weights.safetensors").is_file() and (enc / "train_log.csv").is_file()
+    out = tmp_path / "nearest"
+    subprocess.run([str(cli), "retrieve", "--text", "red bricks", "--data", str(ds), "-n", "2", "--res", "32",
+                    "-o", str(out)], check=True, capture_output=True)
+    r = json.loads((out / "results.json").read_text())
+    assert [s["rank"] for s in r["samples"]] == [1, 2]
+    assert r["samples"][0]["similarity"] >= r["samples"][1]["similarity"]
+    assert (out / "01" / "graph.json").is_file() and (out / "contact_sheet.png").is_file()
+    assert (ds / "embeddings").is_dir()
+    # A bad prompt is one clear error line, nothing written.
+    bad = subprocess.run([str(cli), "retrieve", "--text", " ", "--data", str(ds), "-o", str(tmp_path / "b")],
+                         capture_output=True, text=True)
+    assert bad.returncode != 0 and "empty" in bad.stderr
+    both = subprocess.run([str(cli), "generate", "--text", "x", "--image", "y.png", "-o", str(tmp_path / "c")],
+                          capture_output=True, text=True)
+    assert both.returncode != 0 and "not both" in both.stderr

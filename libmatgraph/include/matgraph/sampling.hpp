@@ -104,7 +104,8 @@ struct GenerateOptions {
   ///  - "descriptor": squared distance of the model's condition vectors (image prompts: the
   ///    prompt's own; text prompts: the prior's prediction);
   ///  - "combined": the sum of each candidate's places in both orders (ties: embedding);
-  ///  - "auto" (default): "embedding" when the learned encoder is available, else "descriptor".
+  ///  - "auto" (default): with the learned encoder, "combined" for image prompts and "embedding"
+  ///    for text prompts (chosen by measurement, docs/encoder.md); without it "descriptor".
   std::string rank = "auto";
   /// Weights of the learned encoder used for text prompts and embedding ranking ("": embedded).
   std::string encoder_weights;
