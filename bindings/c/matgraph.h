@@ -367,9 +367,9 @@ MG_API mg_generate_params mg_generate_default_params(void);
  * in *count_out; `distances` (may be NULL) receives each graph's score under the ranking, lower is
  * closer: with the learned encoder (built in by default) the sum of the graph's places (0 = first)
  * in the order by condition-vector distance and in the order by learned-embedding cosine, else the
- * squared condition-vector distance; -1 without a prompt. Fewer than params->count graphs is not an error: compare *count_out.
- * Returns MG_ERR_INVALID_ARGUMENT for NULL or bad arguments, MG_ERR_MODEL for a model that is not
- * fully trained.
+ * squared condition-vector distance; -1 without a prompt. Fewer than params->count graphs is not an error: compare
+ * *count_out. Returns MG_ERR_INVALID_ARGUMENT for NULL or bad arguments, MG_ERR_MODEL for a model that is not fully
+ * trained.
  */
 MG_API mg_status mg_generate(const mg_model* model, const float* prompt_hwc, int32_t width, int32_t height,
                              int32_t channels, const mg_generate_params* params, mg_graph** graphs, size_t graphs_cap,

@@ -77,11 +77,11 @@ GenerateResult generate(const Model& m, const Prompt& pr, const GenerateOptions&
   // "auto": text prompts by embedding (the ranking that reads the text itself); image prompts by
   // both orders, which measured as close as the descriptor alone by the style loss while bringing
   // in what the prompt shows (docs/encoder.md, "Ranking").
-  const std::string rank = pr.empty()             ? ""
-                           : o.rank != "auto"     ? o.rank
-                           : !learned             ? "descriptor"
-                           : pr.image.defined()   ? "combined"
-                                                  : "embedding";
+  const std::string rank = pr.empty()           ? ""
+                           : o.rank != "auto"   ? o.rank
+                           : !learned           ? "descriptor"
+                           : pr.image.defined() ? "combined"
+                                                : "embedding";
 
   at::Tensor prompt, prompt_embedding;  // condition (1 x dim) and learned embedding (1 x D)
   if (pr.image.defined()) {
