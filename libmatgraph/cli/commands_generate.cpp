@@ -63,8 +63,7 @@ void write_generated(const GenerateArgs& a, const GenerateResult& r, const at::T
   std::vector<at::Tensor> tiles;
   std::vector<std::string> labels, shows;
   if (prompt.defined()) {
-    tiles.push_back(resize_image(
-        prompt.size(0) < 3 ? prompt.narrow(0, 0, 1).expand({3, -1, -1}).contiguous() : prompt.narrow(0, 0, 3), a.res));
+    tiles.push_back(resize_image(rgb_image(prompt).contiguous(), a.res));
     labels.push_back("prompt");
     shows.push_back(a.image);
   } else if (!a.text.empty()) {

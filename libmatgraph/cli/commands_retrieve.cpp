@@ -32,8 +32,8 @@ void run_retrieve(const RetrieveArgs& a) {
   at::Tensor prompt, query;
   if (!a.image.empty()) {
     prompt = read_image(a.image);
-    if (prompt.size(0) < 3) prompt = prompt.narrow(0, 0, 1).expand({3, -1, -1}).contiguous();  // grey
-    query = enc->encode(prompt.narrow(0, 0, 3).unsqueeze(0));
+    prompt = rgb_image(prompt).contiguous();  // grey and alpha prompts read as colour
+    query = enc->encode(prompt.unsqueeze(0));
   } else {
     query = enc->encode_text({a.text});
   }
@@ -52,7 +52,7 @@ void run_retrieve(const RetrieveArgs& a) {
   results["encoder_weights_hash"] = enc->weights_hash();
   std::vector<at::Tensor> tiles;
   std::vector<std::string> labels, shows;
-  tiles.push_back(prompt.defined() ? resize_image(prompt.narrow(0, 0, 3), a.res) : text_card(a.text, a.res));
+  tiles.push_back(prompt.defined() ? resize_image(prompt, a.res) : text_card(a.text, a.res));
   labels.push_back(prompt.defined() ? "prompt" : "text prompt");
   shows.push_back(prompt.defined() ? a.image : "results.json#text");
   for (std::int64_t r = 0; r < k; ++r) {

@@ -228,3 +228,17 @@ TEST_CASE("line plots draw every series inside the axes", "[io]") {
   CHECK(at::isfinite(odd).all().item<bool>());
   CHECK_THROWS_AS(line_plot({}, "", false, 10, 10), Error);
 }
+
+TEST_CASE("rgb_image: grey repeated, alpha dropped, other channel counts refused", "[io]") {
+  at::Tensor grey = at::rand({1, 5, 7});
+  at::Tensor g3 = rgb_image(grey);
+  REQUIRE(g3.sizes() == at::IntArrayRef{3, 5, 7});
+  for (int c = 0; c < 3; ++c) CHECK(at::equal(g3[c], grey[0]));
+  CHECK(at::equal(rgb_image(at::cat({grey, at::ones_like(grey)}, 0)), g3));  // grey + alpha
+  at::Tensor rgba = at::rand({2, 4, 5, 7});
+  CHECK(at::equal(rgb_image(rgba), rgba.narrow(1, 0, 3)));  // a batch, alpha dropped
+  at::Tensor rgb = at::rand({3, 5, 7});
+  CHECK(at::equal(rgb_image(rgb), rgb));
+  CHECK_THROWS_AS(rgb_image(at::rand({5, 5, 7})), EvalError);
+  CHECK_THROWS_AS(rgb_image(at::rand({5, 7})), EvalError);
+}

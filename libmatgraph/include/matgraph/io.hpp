@@ -52,6 +52,11 @@ MATGRAPH_API at::Tensor contact_sheet(const std::vector<at::Tensor>& images, int
                                       const std::vector<std::string>& labels = {},
                                       std::vector<SheetTile>* layout = nullptr);
 
+/// A colour image from one of 1 (grey), 2 (grey + alpha), 3 or 4 (colour + alpha) channels:
+/// 3 x H x W (C x H x W in) or B x 3 x H x W (B x C x H x W in), alpha dropped, grey repeated.
+/// EvalError for another channel count or rank.
+MATGRAPH_API at::Tensor rgb_image(const at::Tensor& image);
+
 /// A size x size picture of a text (a text prompt's tile on a contact sheet): the words wrapped
 /// onto lines, near-black on light grey (no text without a font; a warning is logged then).
 MATGRAPH_API at::Tensor text_card(const std::string& text, int size);

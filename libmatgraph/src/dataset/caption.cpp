@@ -43,30 +43,43 @@ std::string colour_words(double r, double g, double b) {
   return shade + name;
 }
 
-std::string caption(const BaseGraph& base, const Maps& maps, std::int64_t index) {
+namespace dataset_detail {
+
+MapReading read_maps(const Maps& maps, std::int64_t index) {
   Maps m = maps.with_defaults(maps.basecolor.defined() ? maps.basecolor.size(0) : 1,
                               maps.basecolor.defined() ? maps.basecolor.size(-1) : 64);
-  at::Tensor albedo = m.basecolor.narrow(0, index, 1).squeeze(0).to(at::kFloat).flatten(1);  // 3 x N
-  // Two colour words: the means of the darker and the lighter half of the pixels.
-  at::Tensor lum = albedo[0] * 0.2126 + albedo[1] * 0.7152 + albedo[2] * 0.0722;
+  MapReading r;
+  at::Tensor albedo = m.basecolor.narrow(0, index, 1).squeeze(0).to(at::kFloat);  // 3 x H x W
+  r.luminance = albedo[0] * 0.2126 + albedo[1] * 0.7152 + albedo[2] * 0.0722;
+  at::Tensor flat = albedo.flatten(1), lum = r.luminance.flatten();
   at::Tensor median = lum.median();
-  std::vector<std::string> colours;
-  for (bool dark : {true, false}) {
+  for (bool dark : {true, false}) {  // the means of the darker and the lighter half of the pixels
     at::Tensor mask = dark ? (lum <= median) : (lum > median);
     if (mask.sum().item<std::int64_t>() == 0) continue;
-    at::Tensor mean = albedo.index({at::indexing::Slice(), mask}).mean(1);
-    std::string w = colour_words(mean[0].item<double>(), mean[1].item<double>(), mean[2].item<double>());
-    if (std::find(colours.begin(), colours.end(), w) == colours.end()) colours.push_back(w);
+    at::Tensor mean = flat.index({at::indexing::Slice(), mask}).mean(1);
+    (dark ? r.dark_colour : r.light_colour) =
+        colour_words(mean[0].item<double>(), mean[1].item<double>(), mean[2].item<double>());
   }
-  std::vector<std::string> surface;
-  const double rough = m.roughness.narrow(0, index, 1).mean().item<double>();
-  const double metal = m.metallic.narrow(0, index, 1).mean().item<double>();
+  r.roughness = m.roughness.narrow(0, index, 1).mean().item<double>();
+  r.metallic = m.metallic.narrow(0, index, 1).mean().item<double>();
   at::Tensor n = m.normal.narrow(0, index, 1).to(at::kFloat) * 2.0 - 1.0;
-  const double tilt = at::sqrt(n.narrow(1, 0, 1).pow(2) + n.narrow(1, 1, 1).pow(2)).mean().item<double>();
-  surface.push_back(rough < 0.3 ? "glossy" : rough < 0.55 ? "satin" : "rough");
-  if (metal > 0.5) surface.push_back("metallic");
-  else if (metal > 0.15) surface.push_back("partly metallic");
-  surface.push_back(tilt > 0.2 ? "bumpy" : tilt < 0.04 ? "smooth" : "lightly textured");
+  r.tilt = at::sqrt(n.narrow(1, 0, 1).pow(2) + n.narrow(1, 1, 1).pow(2)).mean().item<double>();
+  return r;
+}
+
+}  // namespace dataset_detail
+
+std::string caption(const BaseGraph& base, const Maps& maps, std::int64_t index) {
+  const dataset_detail::MapReading r = dataset_detail::read_maps(maps, index);
+  // Two colour words: the darker half's, then the lighter half's (once if they agree).
+  std::vector<std::string> colours;
+  for (const std::string& w : {r.dark_colour, r.light_colour})
+    if (!w.empty() && std::find(colours.begin(), colours.end(), w) == colours.end()) colours.push_back(w);
+  std::vector<std::string> surface;
+  surface.push_back(r.roughness < 0.3 ? "glossy" : r.roughness < 0.55 ? "satin" : "rough");
+  if (r.metallic > 0.5) surface.push_back("metallic");
+  else if (r.metallic > 0.15) surface.push_back("partly metallic");
+  surface.push_back(r.tilt > 0.2 ? "bumpy" : r.tilt < 0.04 ? "smooth" : "lightly textured");
 
   std::string name = base.graph.name.empty() ? base.id : base.graph.name;
   std::replace(name.begin(), name.end(), '_', ' ');

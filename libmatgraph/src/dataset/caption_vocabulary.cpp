@@ -127,29 +127,14 @@ std::vector<std::string> captions(const BaseGraph& base, const Graph& variation,
   std::vector<std::string> out;
   out.push_back(caption(base, maps, index));
   if (count <= 1) return out;
-  Maps m = maps.with_defaults(maps.basecolor.defined() ? maps.basecolor.size(0) : 1,
-                              maps.basecolor.defined() ? maps.basecolor.size(-1) : 64);
-  at::Tensor albedo = m.basecolor.narrow(0, index, 1).squeeze(0).to(at::kFloat);  // 3 x H x W
-  at::Tensor lum2 = albedo[0] * 0.2126 + albedo[1] * 0.7152 + albedo[2] * 0.0722;
-  at::Tensor flat = albedo.flatten(1);
-  at::Tensor lum = lum2.flatten();
-  at::Tensor median = lum.median();
-  std::vector<std::string> colours;
-  for (bool dark : {false, true}) {  // the lighter half first: what a person names first
-    at::Tensor mask = dark ? (lum <= median) : (lum > median);
-    if (mask.sum().item<std::int64_t>() == 0) continue;
-    at::Tensor mean = flat.index({at::indexing::Slice(), mask}).mean(1);
-    std::string w = colour_words(mean[0].item<double>(), mean[1].item<double>(), mean[2].item<double>());
-    if (std::find(colours.begin(), colours.end(), w) == colours.end()) colours.push_back(w);
-  }
-  const double rough = m.roughness.narrow(0, index, 1).mean().item<double>();
-  const double metal = m.metallic.narrow(0, index, 1).mean().item<double>();
-  at::Tensor nrm = m.normal.narrow(0, index, 1).to(at::kFloat) * 2.0 - 1.0;
-  const double tilt = at::sqrt(nrm.narrow(1, 0, 1).pow(2) + nrm.narrow(1, 1, 1).pow(2)).mean().item<double>();
+  const dataset_detail::MapReading r = dataset_detail::read_maps(maps, index);
+  std::vector<std::string> colours;  // the lighter half first: what a person names first
+  for (const std::string& w : {r.light_colour, r.dark_colour})
+    if (!w.empty() && std::find(colours.begin(), colours.end(), w) == colours.end()) colours.push_back(w);
   std::vector<std::string> finish;
-  finish.push_back(rough < 0.3 ? "glossy" : rough < 0.55 ? "satin" : "rough");
-  if (metal > 0.5) finish.push_back("metallic");
-  finish.push_back(tilt > 0.2 ? "bumpy" : tilt < 0.04 ? "smooth" : "textured");
+  finish.push_back(r.roughness < 0.3 ? "glossy" : r.roughness < 0.55 ? "satin" : "rough");
+  if (r.metallic > 0.5) finish.push_back("metallic");
+  finish.push_back(r.tilt > 0.2 ? "bumpy" : r.tilt < 0.04 ? "smooth" : "textured");
   static const std::set<std::string> finish_tags = {"worn",    "dirty",   "painted", "weathered", "polished",
                                                     "rusty",   "cracked", "damaged", "old",       "clean",
                                                     "brushed", "glossy",  "matte",   "peeling",   "scratched"};
@@ -162,7 +147,7 @@ std::vector<std::string> captions(const BaseGraph& base, const Graph& variation,
         std::find(structure.begin(), structure.end(), s) == structure.end() && s.size() > 2)
       structure.push_back(s);
   }
-  const std::string scale = scale_word(lum2);
+  const std::string scale = scale_word(r.luminance);
   const auto& cats = caption_category_words(base.category);
   const std::string name = spaced(base.graph.name.empty() ? base.id : base.graph.name);
 

@@ -14,6 +14,16 @@
 
 namespace matgraph::dataset_detail {
 
+/// What captions read from one sample's maps (batch item `index`): colour words of the darker and
+/// of the lighter half of the albedo's pixels (empty where a half is empty), mean roughness and
+/// metallic, mean tilt of the normals, and the albedo's luminance (H x W).
+struct MapReading {
+  std::string dark_colour, light_colour;
+  double roughness = 0.0, metallic = 0.0, tilt = 0.0;
+  at::Tensor luminance;
+};
+MapReading read_maps(const Maps& maps, std::int64_t index);
+
 using core_detail::fnv1a;  // FNV-1a 64-bit hash, chained with its second argument
 using core_detail::mix;    // a well-mixed 64-bit value from two
 

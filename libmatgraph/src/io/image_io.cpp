@@ -90,6 +90,18 @@ void write_image(const std::string& path, const at::Tensor& image, PixelFormat f
   if (!out->close()) throw IoError(fmt::format("failed closing '{}': {}", path, out->geterror()));
 }
 
+at::Tensor rgb_image(const at::Tensor& image) {
+  const std::int64_t c = image.dim() == 3 ? image.size(0) : image.dim() == 4 ? image.size(1) : -1;
+  if (c < 1 || c > 4)
+    throw EvalError(fmt::format("expected a C x H x W or B x C x H x W image with 1 to 4 channels, got {}",
+                                fmt::join(image.sizes(), " x ")));
+  const std::int64_t ch = image.dim() - 3;  // the channel dimension
+  if (c >= 3) return image.narrow(ch, 0, 3);
+  std::vector<std::int64_t> shape(image.sizes().begin(), image.sizes().end());
+  shape[static_cast<std::size_t>(ch)] = 3;
+  return image.narrow(ch, 0, 1).expand(shape);
+}
+
 at::Tensor resize_image(const at::Tensor& image, std::int64_t size) {
   const bool batched = image.dim() == 4;
   at::Tensor x = batched ? image : image.unsqueeze(0);

@@ -91,8 +91,7 @@ GenerateResult generate(const Model& m, const Prompt& pr, const GenerateOptions&
           fmt::format("generate: the prompt must be a C x H x W image (C = 1 to 4) of at least 16 x 16 px, got {}",
                       fmt::join(image.sizes(), "x")));
     // Grey (and grey + alpha) prompts are read as colour; alpha is ignored.
-    at::Tensor img = image.size(0) < 3 ? image.narrow(0, 0, 1).to(at::kFloat).expand({3, -1, -1}).unsqueeze(0)
-                                       : image.to(at::kFloat).narrow(0, 0, 3).unsqueeze(0);
+    at::Tensor img = rgb_image(image.to(at::kFloat)).unsqueeze(0);
     if (!at::isfinite(img).all().item<bool>()) throw EvalError("generate: the prompt image has non-finite values");
     prompt = encoder->encode(img);  // 1 x dim
     if (learned) prompt_embedding = learned->encode(img);
