@@ -20,30 +20,33 @@ namespace {
 
 class LearnedEncoder final : public Encoder {
  public:
-  explicit LearnedEncoder(LearnedEncoderNet net) : net_(std::move(net)), hash_(net_.weights_hash()) {}
+  /// One immutable network, shared by every encoder made from the same weights (the embedded
+  /// ones are read and hashed once per process).
+  LearnedEncoder(std::shared_ptr<const LearnedEncoderNet> net, std::string hash)
+      : net_(std::move(net)), hash_(std::move(hash)) {}
   std::string name() const override { return "learned"; }
-  std::int64_t dim() const override { return net_.config().dim; }
+  std::int64_t dim() const override { return net_->config().dim; }
   at::Tensor encode(const at::Tensor& images) const override {
     at::NoGradGuard ng;
     at::Tensor x = images.dim() == 3 ? images.unsqueeze(0) : images;
-    return net_.embed_images(net_.prepare(x)).contiguous();
+    return net_->embed_images(net_->prepare(x)).contiguous();
   }
   bool has_text() const override { return true; }
   at::Tensor encode_text(const std::vector<std::string>& texts) const override {
     at::NoGradGuard ng;
-    return net_.embed_texts(texts).contiguous();
+    return net_->embed_texts(texts).contiguous();
   }
   at::Tensor prior(const std::vector<std::string>& texts, const std::string& target) const override {
-    if (net_.config().prior_target.empty() || target != net_.config().prior_target)
+    if (net_->config().prior_target.empty() || target != net_->config().prior_target)
       return Encoder::prior(texts, target);
     at::NoGradGuard ng;
-    return net_.prior(net_.embed_texts(texts)).contiguous();
+    return net_->prior(net_->embed_texts(texts)).contiguous();
   }
-  std::string prior_target() const override { return net_.config().prior_target; }
+  std::string prior_target() const override { return net_->config().prior_target; }
   std::string weights_hash() const override { return hash_; }
 
  private:
-  LearnedEncoderNet net_;
+  std::shared_ptr<const LearnedEncoderNet> net_;
   std::string hash_;
 };
 
@@ -65,18 +68,20 @@ extern "C" const char mg_default_encoder_weights[], mg_default_encoder_weights_e
 
 std::unique_ptr<Encoder> make_learned_encoder(const std::string& weights) {
   if (!weights.empty()) {
-    return std::make_unique<LearnedEncoder>(LearnedEncoderNet::from_safetensors(read_safetensors(weights), weights));
+    auto net = std::make_shared<const LearnedEncoderNet>(
+        LearnedEncoderNet::from_safetensors(read_safetensors(weights), weights));
+    return std::make_unique<LearnedEncoder>(net, net->weights_hash());
   }
 #ifdef MATGRAPH_DEFAULT_ENCODER_FILE
-  static const LearnedEncoderNet* embedded = [] {
+  static const std::pair<std::shared_ptr<const LearnedEncoderNet>, std::string> embedded = [] {
     const std::string where = "the embedded learned encoder";
     SafeTensors st =
         parse_safetensors(mg_default_encoder_weights,
                           static_cast<std::size_t>(mg_default_encoder_weights_end - mg_default_encoder_weights), where);
-    return new LearnedEncoderNet(LearnedEncoderNet::from_safetensors(st, where));
+    auto net = std::make_shared<const LearnedEncoderNet>(LearnedEncoderNet::from_safetensors(st, where));
+    return std::make_pair(net, net->weights_hash());
   }();
-  return std::make_unique<LearnedEncoder>(LearnedEncoderNet::from_safetensors(
-      SafeTensors{embedded->state(), embedded->metadata()}, "the embedded learned encoder"));
+  return std::make_unique<LearnedEncoder>(embedded.first, embedded.second);
 #else
   throw ModelError(
       "encoder 'learned': this matgraph was built without embedded encoder weights "

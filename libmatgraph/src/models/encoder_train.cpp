@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "core/adam.hpp"
 #include "core/hash.hpp"
@@ -34,7 +35,7 @@ struct Split {
   std::vector<std::vector<std::int64_t>> members;  // samples of each base graph
 };
 
-Split load_split(const std::string& dir, const std::string& which, std::int64_t max_samples) {
+Split load_split(const std::string& dir, const std::string& which) {
   Dataset ds(dir, which);
   Split s;
   s.images = ds.images();
@@ -48,7 +49,6 @@ Split load_split(const std::string& dir, const std::string& which, std::int64_t 
   s.members.resize(ids.size());
   for (std::size_t i = 0; i < s.group.size(); ++i)
     s.members[static_cast<std::size_t>(s.group[i])].push_back(static_cast<std::int64_t>(i));
-  (void)max_samples;
   return s;
 }
 
@@ -213,12 +213,12 @@ EncoderTrainReport train_encoder(const EncoderTrainOptions& o) {
   Dataset probe(o.data, "train");
   const auto manifest = nlohmann::json::parse(probe.manifest_json());
   const std::string target = manifest.value("encoder", std::string("texture"));
-  Split train = load_split(o.data, "train", 0);
+  Split train = load_split(o.data, "train");
   if (train.members.size() < 2) throw Error(fmt::format("train_encoder: '{}' has fewer than two base graphs", o.data));
   Split val;
   bool has_val = false;
   try {
-    val = load_split(o.data, "val", 0);
+    val = load_split(o.data, "val");
     has_val = val.members.size() >= 2;
   } catch (const Error&) {
   }
@@ -257,17 +257,9 @@ EncoderTrainReport train_encoder(const EncoderTrainOptions& o) {
     }
     start = std::stoll(st.metadata.at("step"));
     adam.t = start;
-    for (const auto& line : [&] {
-           std::vector<std::string> ls;
-           std::string text = read_text((fs::path(o.out) / "train_log.csv").string());
-           std::size_t i = text.find('\n');
-           while (i != std::string::npos && i + 1 < text.size()) {
-             const std::size_t j = text.find('\n', i + 1);
-             ls.push_back(text.substr(i + 1, (j == std::string::npos ? text.size() : j) - i - 1));
-             i = j;
-           }
-           return ls;
-         }()) {
+    // The log of the steps done (its header line does not parse as a row).
+    std::istringstream log(read_text((fs::path(o.out) / "train_log.csv").string()));
+    for (std::string line; std::getline(log, line);) {
       Row r{};
       if (std::sscanf(line.c_str(), "%ld,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &r.step, &r.lr, &r.train, &r.image_text,
                       &r.image_image, &r.prior, &r.val, &r.val_recall, &r.elapsed) == 9 &&
