@@ -14,7 +14,7 @@ set(MATGRAPH_SOURCES
   src/sbs/xml_limits.cpp
   src/losses/loss.cpp src/losses/random_net.cpp src/losses/swd.cpp src/losses/vgg.cpp
   src/optim/optimizer.cpp src/optim/param_space.cpp src/optim/perturb.cpp src/optim/search.cpp
-  src/encode/encoder.cpp src/encode/learned_encoder.cpp src/encode/learned_net.cpp src/encode/prompt_words.cpp
+  src/encode/encoder.cpp src/encode/joined_encoder.cpp src/encode/learned_encoder.cpp src/encode/learned_net.cpp src/encode/prompt_words.cpp
   src/encode/texture_descriptor.cpp
   src/dataset/augment.cpp src/dataset/build.cpp src/dataset/caption.cpp src/dataset/caption_vocabulary.cpp src/dataset/cleanup.cpp src/dataset/merge.cpp
   src/dataset/reader.cpp src/dataset/sources.cpp src/dataset/split.cpp

@@ -6,6 +6,7 @@
 #include <pybind11/stl/filesystem.h>
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -115,8 +116,10 @@ void bind_dataset(py::module_& m) {
       "build_dataset",
       [](const std::vector<std::filesystem::path>& sources, const std::filesystem::path& out, int variations, int res,
          int image_res, int jobs, std::pair<int, int> shard, std::uint64_t seed, double val_fraction,
-         double dedup_threshold, int batch, bool lenient_sbs, const std::string& encoder, py::object progress) {
+         double dedup_threshold, int batch, bool lenient_sbs, const std::string& encoder, py::object progress,
+         const std::optional<std::filesystem::path>& encoder_weights) {
         matgraph::DatasetOptions o;
+        if (encoder_weights) o.encoder_weights = encoder_weights->string();
         o.sources = paths(sources);
         o.out = out.string();
         o.variations = variations;
@@ -173,6 +176,7 @@ void bind_dataset(py::module_& m) {
       py::arg("jobs") = 0, py::arg("shard") = std::pair<int, int>{0, 1}, py::arg("seed") = 0,
       py::arg("val_fraction") = 0.1, py::arg("dedup_threshold") = 0.01, py::arg("batch") = 8,
       py::arg("lenient_sbs") = true, py::arg("encoder") = "texture", py::arg("progress") = false,
+      py::arg("encoder_weights") = py::none(),
       "Builds (or resumes) a dataset from folders or files of .sbs / .json graphs into `out`, as\n"
       "`matgraph dataset build`. shard=(i, N) builds every N-th unit from i. progress: True prints a line per\n"
       "unit; a callable gets a dict and may return False to stop (the folder stays resumable). Returns the\n"

@@ -53,6 +53,8 @@ void bind_models(py::module_& m) {
           "Writes the model folder (config.json + weights.safetensors) that Model.load reads.")
       .def_property_readonly("encoder", &Model::encoder, "Name of the condition encoder the model reads.")
       .def_property_readonly("condition_dim", &Model::condition_dim, "Length of the condition vectors the model reads.")
+      .def_property_readonly("encoder_weights_hash", &Model::encoder_weights_hash,
+                             "Weights hash of the encoder the model was trained on ('' for a weight-free one).")
       .def_property_readonly("vocabulary", &Model::vocabulary, py::return_value_policy::copy,
                              "A copy of the model's Vocabulary.")
       .def(
@@ -131,8 +133,10 @@ void bind_models(py::module_& m) {
       [](const std::filesystem::path& data, const std::filesystem::path& out, const std::string& model, int epochs,
          std::optional<int> node_epochs, std::optional<int> edge_epochs, std::optional<int> param_epochs, int batch,
          double lr, bool resume, std::int64_t max_samples, std::uint64_t seed, int validations, py::object progress,
-         double condition_lr_scale, const std::string& keep, std::int64_t max_steps) {
+         double condition_lr_scale, const std::string& keep, std::int64_t max_steps,
+         const std::optional<std::filesystem::path>& init) {
         matgraph::TrainOptions o;
+        if (init) o.init = init->string();
         o.data = data.string();
         o.out = out.string();
         o.parts = parts_arg(model);
@@ -201,8 +205,11 @@ void bind_models(py::module_& m) {
       py::arg("batch") = 64, py::arg("lr") = 1e-3, py::arg("resume") = false, py::arg("max_samples") = 0,
       py::arg("seed") = 0, py::arg("validations") = 2, py::arg("progress") = py::none(),
       py::arg("condition_lr_scale") = 1.0, py::arg("keep") = "best", py::arg("max_steps") = 0,
+      py::arg("init") = py::none(),
       "Trains 'nodes', 'edges', 'params' or 'all' on a dataset folder into a model folder (best validation\n"
-      "checkpoint, or keep='last' for the latest; train_log.csv, loss.png). progress(dict) may return False to stop "
+      "checkpoint, or keep='last' for the latest; train_log.csv, loss.png). init: a model folder a new `out` starts\n"
+      "from (widened to a longer joined condition such as texture -> texture+learned).\n"
+      "progress(dict) may return False to stop "
       "(resume=True continues).\n"
       "Returns a dict with one entry per part (losses, steps, seconds).");
 

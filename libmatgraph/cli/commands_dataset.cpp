@@ -77,7 +77,7 @@ std::pair<int, int> parse_shard(const std::string& s) {
 void add_build(CLI::App& parent) {
   struct Opts {
     std::vector<std::string> sources;
-    std::string out, shard = "0/1", encoder = "texture";
+    std::string out, shard = "0/1", encoder = "texture", encoder_weights;
     int variations = 100, res = 256, image_res = 64, jobs = 0, batch = 8;
     std::uint64_t seed = 0;
     double val = 0.1, dedup = 0.01;
@@ -107,6 +107,8 @@ void add_build(CLI::App& parent) {
       ->check(CLI::Range(1, 1024))
       ->capture_default_str();
   cmd->add_option("--encoder", o->encoder, "Condition encoder")->capture_default_str();
+  cmd->add_option("--encoder-weights", o->encoder_weights,
+                  "Weights file of a learned encoder (default: the embedded weights)");
   cmd->add_flag("--strict-sbs", o->strict, "Skip .sbs files that import only with fallbacks");
   cmd->add_flag("-q,--quiet", o->quiet, "No progress bar");
   cmd->callback([o] {
@@ -123,6 +125,7 @@ void add_build(CLI::App& parent) {
     d.dedup_threshold = o->dedup;
     d.batch = o->batch;
     d.encoder = o->encoder;
+    d.encoder_weights = o->encoder_weights;
     d.lenient_sbs = !o->strict;
     BuildBar bar(o->quiet);
     d.progress = [&bar](const DatasetProgress& p) { return bar(p); };

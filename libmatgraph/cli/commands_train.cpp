@@ -53,6 +53,9 @@ void add_train_command(CLI::App& app) {
                   "Validations per epoch (the weights of --keep are saved)")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
+  cmd->add_option("--init", a->o.init,
+                  "Start a new model folder from this model (widened to a longer joined condition, e.g. texture -> "
+                  "texture+learned)");
   cmd->add_option("--max-samples", a->o.max_samples, "Train on a random subset of this many samples (0: all)")
       ->capture_default_str();
   cmd->add_option(
@@ -79,6 +82,7 @@ void add_train_command(CLI::App& app) {
                 (a->param_epochs ? fmt::format(" --param-epochs {}", a->param_epochs) : "") +
                 fmt::format(" --batch {} --lr {} --validations {}", o.batch, o.lr, o.validations_per_epoch) +
                 (o.max_samples ? fmt::format(" --max-samples {}", o.max_samples) : "") +
+                (o.init.empty() ? "" : " --init " + o.init) +
                 (o.max_steps ? fmt::format(" --max-steps {}", o.max_steps) : "") +
                 (o.condition_lr_scale != 1.0 ? fmt::format(" --condition-lr-scale {}", o.condition_lr_scale) : "") +
                 (o.keep_best ? "" : " --keep last") + fmt::format(" --seed {}", o.seed);

@@ -225,6 +225,7 @@ def build_dataset(
     lenient_sbs: bool = True,
     encoder: str = "texture",
     progress: Union[bool, Callable[[Dict[str, Any]], Optional[bool]]] = False,
+    encoder_weights: Optional[StrPath] = None,
 ) -> Dict[str, Any]: ...
 def clean_graph(graph: Graph) -> Graph: ...
 def split_switches(
@@ -278,6 +279,8 @@ class Model:
     @property
     def condition_dim(self) -> int: ...
     @property
+    def encoder_weights_hash(self) -> str: ...
+    @property
     def vocabulary(self) -> Vocabulary: ...
     @property
     def training_info(self) -> str: ...
@@ -291,6 +294,7 @@ def train(
     edge_epochs: Optional[int] = None, param_epochs: Optional[int] = None, batch: int = 64, lr: float = 1e-3,
     resume: bool = False, max_samples: int = 0, seed: int = 0, validations: int = 2,
     progress: Optional[Callable[[Dict[str, Any]], Optional[bool]]] = None, condition_lr_scale: float = 1.0, keep: str = "best", max_steps: int = 0,
+    init: Optional[StrPath] = None,
 ) -> Dict[str, Any]: ...
 def train_encoder(
     data: StrPath, out: StrPath, *, steps: int = 1500, batch: int = 128, lr: float = 2e-3,

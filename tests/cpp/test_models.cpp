@@ -423,6 +423,11 @@ TEST_CASE("training writes a model, a log and a curve, and resumes", "[models]")
     v1.replace(v1.find(current), current.size(), "\"graph_format\": 1");
     write_text_atomic(cfg_path, v1);
     CHECK_THROWS_WITH(train(ft), Catch::Contains("speaks graph format 1"));
+    // Its node and edge models may be: their tokens carry no parameter values.
+    TrainOptions fn = ft;
+    fn.parts = {ModelPart::Nodes, ModelPart::Edges};
+    CHECK_NOTHROW(train(fn));
+    CHECK(Model::load(out.string()).graph_format() == 1);
     write_text_atomic(cfg_path, cfg);
   }
   // The wrong encoder for the folder's model, and resuming nothing.
@@ -441,4 +446,104 @@ TEST_CASE("training writes a model, a log and a curve, and resumes", "[models]")
   CHECK_THROWS_AS(train(bad), Error);
   fs::remove_all(data);
   fs::remove_all(out);
+}
+
+TEST_CASE("a model widened onto a joined condition samples as before, trains on, and refuses other encoder weights",
+          "[models][joined]") {
+  Model m = random_model(5);
+  const std::string hash = "0123456789abcdef";
+  Model w = m.with_condition("texture+learned", 324, hash);
+  CHECK(w.encoder() == "texture+learned");
+  CHECK(w.condition_dim() == 324);
+  CHECK(w.encoder_weights_hash() == hash);
+  for (ModelPart p : {ModelPart::Nodes, ModelPart::Edges, ModelPart::Params}) CHECK(w.trained(p));
+  // The new inputs start unread: whatever the extra numbers, the same samples as before.
+  at::manual_seed(1);
+  const at::Tensor c = at::randn({1, 300}), cw = at::cat({c, 5.0 * at::randn({1, 24})}, 1);
+  SampleOptions so;
+  so.count = 3;
+  so.seed = 7;
+  const auto a = sample_graphs(m, c, so), b = sample_graphs(w, cw, so);
+  REQUIRE(a.size() == b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    CHECK(a[i].ok == b[i].ok);
+    if (a[i].ok && b[i].ok) CHECK(a[i].graph.to_json() == b[i].graph.to_json());
+  }
+  // The hash survives a save; the encoder check names what differs.
+  const fs::path dir = mgtest::temp_path("_widened");
+  w.save(dir.string());
+  CHECK(Model::load(dir.string()).encoder_weights_hash() == hash);
+  auto texture = make_encoder("texture");
+  CHECK_NOTHROW(m.check_encoder(*texture, "generate"));
+  CHECK_THROWS_WITH(w.check_encoder(*texture, "generate"), Catch::Contains("reads 'texture+learned'"));
+  // Only a longer condition that begins with the model's own.
+  CHECK_THROWS_WITH(m.with_condition("learned", 556, ""), Catch::Contains("begins with 'texture+'"));
+  CHECK_THROWS_AS(m.with_condition("texture+learned", 300, ""), ModelError);
+  CHECK_THROWS_AS(w.with_condition("texture+learned", 400, ""), ModelError);
+
+  std::unique_ptr<Encoder> joined;
+  try {
+    joined = make_encoder("texture+learned");
+  } catch (const ModelError&) {
+    WARN("built without embedded learned-encoder weights: the joined encoder's part skipped");
+    return;
+  }
+  REQUIRE(joined->dim() == 556);
+  // A model trained on other weights of the joined encoder is refused, in generation too.
+  Model other = m.with_condition("texture+learned", 556, "ffffffffffffffff");
+  CHECK_THROWS_WITH(other.check_encoder(*joined, "generate"), Catch::Contains("encoder weights ffffffffffffffff"));
+  GenerateOptions go;
+  go.count = 1;
+  go.resolution = go.rank_resolution = 32;
+  CHECK_THROWS_WITH(generate(other, at::rand({3, 32, 32}), go), Catch::Contains("encoder weights"));
+  // Training from a "texture" model on a joined dataset: widened, statistics of the old part kept.
+  const fs::path data = mgtest::temp_path("_joined_data"), init = mgtest::temp_path("_joined_init"),
+                 out = mgtest::temp_path("_joined_model");
+  fs::remove_all(out);
+  DatasetOptions d;
+  d.sources = {mgtest::source_path("examples/graphs")};
+  d.out = data.string();
+  d.variations = 3;
+  d.resolution = 32;
+  d.image_resolution = 32;
+  d.val_fraction = 0.3;
+  d.encoder = "texture+learned";
+  build_dataset(d);
+  const auto manifest = nlohmann::json::parse(Dataset(data.string()).manifest_json());
+  CHECK(manifest.at("settings").at("encoder").at("weights_hash") == joined->weights_hash());
+  m.set_condition_statistics(at::full({300}, 0.5), at::full({300}, 2.0));
+  m.save(init.string());
+  TrainOptions o;
+  o.data = data.string();
+  o.out = out.string();
+  o.init = init.string();
+  o.parts = {ModelPart::Nodes};
+  o.epochs = 1;
+  o.batch = 4;
+  o.max_steps = 1;
+  train(o);
+  Model t = Model::load(out.string());
+  CHECK(t.encoder() == "texture+learned");
+  CHECK(t.condition_dim() == 556);
+  CHECK(t.encoder_weights_hash() == joined->weights_hash());
+  CHECK_NOTHROW(t.check_encoder(*joined, "generate"));
+  const auto [mean, sd] = t.condition_statistics();
+  CHECK(at::allclose(mean.narrow(0, 0, 300), at::full({300}, 0.5)));
+  CHECK(at::allclose(sd.narrow(0, 0, 300), at::full({300}, 2.0)));
+  CHECK_FALSE(at::allclose(sd.narrow(0, 300, 256), at::ones({256})));  // read off the dataset
+  CHECK(t.trained(ModelPart::Edges));                                  // parts not trained are the init model's
+  GenerateResult r = generate(t, at::rand({3, 32, 32}), go);
+  CHECK(r.condition.size(1) == 556);
+  // A texture dataset for the joined model: refused.
+  TrainOptions bad = o;
+  bad.init.clear();
+  bad.out = out.string();
+  bad.data = mgtest::temp_path("_train_data");
+  DatasetOptions dt = d;
+  dt.out = bad.data;
+  dt.encoder = "texture";
+  dt.image_resolution = 16;
+  dt.variations = 4;
+  build_dataset(dt);
+  CHECK_THROWS_WITH(train(bad), Catch::Contains("reads 'texture+learned' conditions"));
 }

@@ -224,6 +224,9 @@ struct DatasetOptions {
   bool vary_seeds = true;
   bool lenient_sbs = true;
   std::string encoder = "texture";
+  /// Weights of an encoder that needs them ("learned", "texture+learned"); empty: the embedded
+  /// ones. Their hash is recorded in the manifest (a resumed build must use the same).
+  std::string encoder_weights;
   SplitOptions split;
   GraphLimits limits;
   AugmentOptions augment;

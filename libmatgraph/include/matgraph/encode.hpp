@@ -63,6 +63,9 @@ struct EncoderOptions {
 ///    dataset renders and their captions (train_encoder); 256 numbers, unit length, compared by
 ///    cosine. Reads images and text; holds a prior into the "texture" space. Its default weights
 ///    are embedded in the library (docs/model-card.md).
+///  - "texture+learned": both side by side (300 + 256 numbers), what the default model reads.
+///    Text prompts give the prior's texture descriptor followed by the text embedding. Its
+///    weights hash is the learned part's.
 /// ModelError for an unknown name (the message lists the known ones), or for "learned" without
 /// usable weights.
 MATGRAPH_API std::unique_ptr<Encoder> make_encoder(const std::string& name = "texture",

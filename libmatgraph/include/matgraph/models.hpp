@@ -109,6 +109,19 @@ class MATGRAPH_API Model {
   const Vocabulary& vocabulary() const;
   const std::string& encoder() const;
   std::int64_t condition_dim() const;
+  /// The weights hash of the encoder whose vectors the model was trained on (Encoder::
+  /// weights_hash; "" for a weight-free encoder or a model saved before hashes were recorded).
+  const std::string& encoder_weights_hash() const;
+  void set_encoder_weights_hash(const std::string& hash);
+  /// ModelError unless `encoder` gives the vectors this model reads: the same name, length and
+  /// weights hash (`what` begins the message, e.g. "generate").
+  void check_encoder(const Encoder& encoder, const std::string& what) const;
+  /// A copy that reads a longer condition (`encoder`, `dim`, `hash`) whose first
+  /// condition_dim() numbers are this model's: the new inputs start with zero weights, so the
+  /// copy samples exactly as this model does until it is trained further (fine-tuning onto a
+  /// joined encoder, e.g. "texture" -> "texture+learned"). ModelError when `encoder` does not
+  /// begin with this model's encoder ("a+b" begins with "a") or `dim` is not larger.
+  Model with_condition(const std::string& encoder, std::int64_t dim, const std::string& hash) const;
   /// Whether a part has trained weights (a folder may hold only some parts).
   bool trained(ModelPart p) const;
   void set_trained(ModelPart p, bool t);
@@ -121,6 +134,8 @@ class MATGRAPH_API Model {
   void set_training_info(const std::string& json_object);
   /// Condition statistics: vectors are normalised by (c - mean) / std before the MLP.
   void set_condition_statistics(const at::Tensor& mean, const at::Tensor& std);
+  /// The condition statistics (mean, std), copies.
+  std::pair<at::Tensor, at::Tensor> condition_statistics() const;
 
   /// Every learnable tensor of a part by name ("nodes.layer0.attn.qkv.weight", ...); the tensors
   /// are the model's own (training updates them in place).
@@ -211,6 +226,11 @@ struct TrainOptions {
   bool keep_best = true;
   bool resume = false;           ///< continue the run saved in out/train_state
   std::int64_t max_samples = 0;  ///< use at most this many training samples (0: all)
+  /// Where `out` holds no model yet: start from the model in this folder (its vocabulary, sizes,
+  /// weights and condition statistics) instead of a new one. A model reading a shorter condition
+  /// that the dataset's begins with ("texture" for a "texture+learned" dataset) is widened first
+  /// (Model::with_condition). Empty: a new model.
+  std::string init;
   /// Stop each part after this many optimiser steps (0: run every epoch), validating and saving
   /// there; the learning-rate schedule still spans all epochs, so a capped run is the start of
   /// the full one (a time budget).

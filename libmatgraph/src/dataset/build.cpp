@@ -195,6 +195,7 @@ json settings_of(const DatasetOptions& o, const Plan& p, const Encoder& enc) {
   s["batch"] = o.batch;
   s["lenient_sbs"] = o.lenient_sbs;
   s["encoder"] = {{"name", enc.name()}, {"dim", enc.dim()}};
+  if (!enc.weights_hash().empty()) s["encoder"]["weights_hash"] = enc.weights_hash();
   s["split"] = {{"min_combinations", o.split.min_combinations}, {"max_exhaustive", o.split.max_exhaustive}};
   s["limits"] = {
       {"max_nodes", o.limits.max_nodes}, {"max_edges", o.limits.max_edges}, {"max_slots", o.limits.max_slots}};
@@ -687,7 +688,7 @@ void build_units(const DatasetOptions& opts, const Plan& plan, const Encoder& en
 DatasetCounts build_dataset(const DatasetOptions& opts) {
   const auto t0 = std::chrono::steady_clock::now();
   check_options(opts);
-  auto enc = make_encoder(opts.encoder);
+  auto enc = make_encoder(opts.encoder, EncoderOptions{opts.encoder_weights});
   Plan plan = prepare(opts);
   if (plan.units.empty())
     throw Error("dataset build: no usable base graph in the sources (see the problems listed in the log)");

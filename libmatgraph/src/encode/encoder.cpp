@@ -11,13 +11,14 @@ namespace matgraph {
 Encoder::~Encoder() = default;
 
 const std::vector<std::string>& encoder_names() {
-  static const std::vector<std::string> names = {"texture", "learned"};
+  static const std::vector<std::string> names = {"texture", "learned", "texture+learned"};
   return names;
 }
 
 std::unique_ptr<Encoder> make_encoder(const std::string& name, const EncoderOptions& opts) {
   if (name == "texture" || name.empty()) return encode_detail::make_texture_descriptor();
   if (name == "learned") return encode_detail::make_learned_encoder(opts.weights);
+  if (name == "texture+learned") return encode_detail::make_joined_encoder(opts.weights);
   throw ModelError(fmt::format("unknown encoder '{}' (known: {})", name, fmt::join(encoder_names(), ", ")));
 }
 

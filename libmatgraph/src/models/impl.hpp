@@ -11,6 +11,7 @@ struct Model::Impl {
   ModelConfig config;
   Vocabulary vocab;
   std::string encoder;
+  std::string encoder_hash;  // the encoder's weights hash ("" for weight-free encoders)
   std::int64_t dim = 0;
   at::Tensor cond_mean, cond_std;  // dim
   std::array<bool, 3> trained{};

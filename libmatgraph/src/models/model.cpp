@@ -117,6 +117,59 @@ const ModelConfig& Model::config() const { return impl_->config; }
 const Vocabulary& Model::vocabulary() const { return impl_->vocab; }
 const std::string& Model::encoder() const { return impl_->encoder; }
 std::int64_t Model::condition_dim() const { return impl_->dim; }
+const std::string& Model::encoder_weights_hash() const { return impl_->encoder_hash; }
+void Model::set_encoder_weights_hash(const std::string& hash) { impl_->encoder_hash = hash; }
+
+void Model::check_encoder(const Encoder& e, const std::string& what) const {
+  if (e.name() != impl_->encoder || e.dim() != impl_->dim)
+    throw ModelError(fmt::format("{}: the model reads '{}' conditions ({} numbers), the encoder gives '{}' ({})", what,
+                                 impl_->encoder, impl_->dim, e.name(), e.dim()));
+  if (!impl_->encoder_hash.empty() && e.weights_hash() != impl_->encoder_hash)
+    throw ModelError(fmt::format(
+        "{}: the model was trained on '{}' vectors of the encoder weights {}, the encoder supplied has weights {}: "
+        "its vectors would mean something else to the model (use the model's own encoder weights, or retrain)",
+        what, impl_->encoder, impl_->encoder_hash, e.weights_hash().empty() ? "(none)" : e.weights_hash()));
+}
+
+Model Model::with_condition(const std::string& encoder, std::int64_t dim, const std::string& hash) const {
+  const std::string& old = impl_->encoder;
+  if (encoder.compare(0, old.size() + 1, old + "+") != 0 || dim <= impl_->dim)
+    throw ModelError(fmt::format(
+        "with_condition: a model reading '{}' ({} numbers) can only be widened to an encoder that begins with "
+        "'{}+' and gives more numbers (asked: '{}', {})",
+        old, impl_->dim, old, encoder, dim));
+  auto impl = std::make_unique<Impl>();
+  impl->config = impl_->config;
+  impl->vocab = impl_->vocab;
+  impl->encoder = encoder;
+  impl->encoder_hash = hash;
+  impl->dim = dim;
+  const std::int64_t extra = dim - impl_->dim;
+  impl->cond_mean = at::cat({impl_->cond_mean, at::zeros({extra}, at::kFloat)});
+  impl->cond_std = at::cat({impl_->cond_std, at::ones({extra}, at::kFloat)});
+  impl->trained = impl_->trained;
+  impl->training_info = impl_->training_info;
+  impl->graph_format = impl_->graph_format;
+  impl->key_names = impl_->key_names;
+  impl->tables = impl_->tables;
+  impl->build(0);
+  at::NoGradGuard ng;
+  for (ModelPart p : {ModelPart::Nodes, ModelPart::Edges, ModelPart::Params}) {
+    const auto from = impl_->store(p).tensors();
+    for (auto& [name, t] : impl->store(p).tensors()) {
+      const at::Tensor& f = from.at(name);
+      if (t.sizes() == f.sizes()) t.copy_(f);
+      else if (t.dim() == 2 && f.dim() == 2 && t.size(0) == f.size(0) && t.size(1) == dim && f.size(1) == impl_->dim) {
+        t.zero_();  // the condition MLP's first layer: new inputs start unread
+        t.narrow(1, 0, impl_->dim).copy_(f);
+      } else
+        throw ModelError(fmt::format("with_condition: tensor '{}' is {} here and {} in the copy", name,
+                                     fmt::join(f.sizes(), "x"), fmt::join(t.sizes(), "x")));
+    }
+  }
+  return Model(std::move(impl));
+}
+
 bool Model::trained(ModelPart p) const { return impl_->trained[static_cast<std::size_t>(p)]; }
 void Model::set_trained(ModelPart p, bool t) { impl_->trained[static_cast<std::size_t>(p)] = t; }
 const std::string& Model::training_info() const { return impl_->training_info; }
@@ -128,6 +181,10 @@ void Model::set_condition_statistics(const at::Tensor& mean, const at::Tensor& s
     throw ModelError(fmt::format("condition statistics must have {} entries", impl_->dim));
   impl_->cond_mean = mean.to(at::kFloat).reshape({impl_->dim}).clone();
   impl_->cond_std = std.to(at::kFloat).reshape({impl_->dim}).clone();
+}
+
+std::pair<at::Tensor, at::Tensor> Model::condition_statistics() const {
+  return {impl_->cond_mean.clone(), impl_->cond_std.clone()};
 }
 
 std::map<std::string, at::Tensor> Model::parameters(ModelPart p) const { return impl_->store(p).tensors(); }

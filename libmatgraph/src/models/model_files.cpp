@@ -34,6 +34,7 @@ std::string config_text(const Model::Impl& m) {
   j["format"] = kFormat;
   j["version"] = kModelFormatVersion;
   j["encoder"] = {{"name", m.encoder}, {"dim", m.dim}};
+  if (!m.encoder_hash.empty()) j["encoder"]["weights_hash"] = m.encoder_hash;
   j["graph_format"] = m.graph_format;
   const ModelConfig& c = m.config;
   j["config"] = {{"nodes", size_json(c.nodes)},
@@ -86,6 +87,7 @@ std::unique_ptr<Model::Impl> impl_from_config(const std::string& text, const std
                             kModelFormatVersion));
     impl->encoder = j.at("encoder").at("name").get<std::string>();
     impl->dim = j.at("encoder").at("dim").get<std::int64_t>();
+    impl->encoder_hash = j.at("encoder").value("weights_hash", std::string());
     impl->graph_format = j.value("graph_format", 1);
     if (impl->graph_format < 1 || impl->graph_format > kGraphFormatVersion)
       throw ModelError(fmt::format("the model speaks graph format {}; this build reads 1 to {}", impl->graph_format,

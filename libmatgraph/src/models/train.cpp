@@ -212,30 +212,57 @@ void check_train_options(const TrainOptions& o) {
   if (o.parts.empty()) throw Error("train: no model part chosen");
 }
 
-// The model to train: the one in o.out (which must read the dataset's conditions), or a new one
+// The model to train: the one in o.out (which must read the dataset's conditions), a copy of
+// o.init (widened to the dataset's longer condition where it reads a prefix of it), or a new one
 // with a vocabulary fitted to (up to 8000 of) the training graphs.
 std::unique_ptr<Model> open_model(const TrainOptions& o, const Dataset& train_ds,
-                                  const std::vector<std::int64_t>& train_which, bool existing) {
+                                  const std::vector<std::int64_t>& train_which, bool existing,
+                                  std::int64_t& kept_statistics) {
+  kept_statistics = 0;
   const json manifest = json::parse(train_ds.manifest_json());
-  const std::string encoder = manifest.at("settings").at("encoder").at("name").get<std::string>();
-  const std::int64_t dim = manifest.at("settings").at("encoder").at("dim").get<std::int64_t>();
+  const json& enc = manifest.at("settings").at("encoder");
+  const std::string encoder = enc.at("name").get<std::string>();
+  const std::int64_t dim = enc.at("dim").get<std::int64_t>();
+  const std::string hash = enc.value("weights_hash", std::string());
+  auto check = [&](const Model& model, const std::string& where) {
+    if (model.encoder() != encoder || model.condition_dim() != dim)
+      throw ModelError(fmt::format("train: the model in '{}' reads '{}' conditions ({}), the dataset has '{}' ({})",
+                                   where, model.encoder(), model.condition_dim(), encoder, dim));
+    if (!model.encoder_weights_hash().empty() && !hash.empty() && model.encoder_weights_hash() != hash)
+      throw ModelError(fmt::format(
+          "train: the model in '{}' reads '{}' vectors of the encoder weights {}, the dataset's are of weights {}",
+          where, encoder, model.encoder_weights_hash(), hash));
+    // Graph formats differ in what parameter values mean, not in node types or edges: an older
+    // model's node and edge parts may be trained on today's graphs, its parameter part not.
+    const bool params = std::find(o.parts.begin(), o.parts.end(), ModelPart::Params) != o.parts.end();
+    if (model.graph_format() != kGraphFormatVersion && params)
+      throw ModelError(fmt::format(
+          "train: the model in '{}' speaks graph format {}, the dataset's graphs are read as format {}: training its "
+          "parameter model further would mix two meanings of the same parameters; train a new model (another "
+          "output folder), or train only its node and edge models",
+          where, model.graph_format(), kGraphFormatVersion));
+  };
   if (existing) {
     auto model = std::make_unique<Model>(Model::load(o.out));
-    if (model->encoder() != encoder || model->condition_dim() != dim)
-      throw ModelError(fmt::format("train: the model in '{}' reads '{}' conditions ({}), the dataset has '{}' ({})",
-                                   o.out, model->encoder(), model->condition_dim(), encoder, dim));
-    if (model->graph_format() != kGraphFormatVersion)
-      throw ModelError(fmt::format(
-          "train: the model in '{}' speaks graph format {}, the dataset's graphs are read as format {}: training it "
-          "further would mix two meanings of the same parameters; train a new model (another output folder)",
-          o.out, model->graph_format(), kGraphFormatVersion));
+    check(*model, o.out);
+    if (model->encoder_weights_hash().empty()) model->set_encoder_weights_hash(hash);
+    return model;
+  }
+  if (!o.init.empty()) {
+    auto model = std::make_unique<Model>(Model::load(o.init));
+    kept_statistics = model->condition_dim();
+    if (model->encoder() != encoder) model = std::make_unique<Model>(model->with_condition(encoder, dim, hash));
+    check(*model, o.init);
+    if (model->encoder_weights_hash().empty()) model->set_encoder_weights_hash(hash);
     return model;
   }
   // (ranges beyond the vocabulary's are clamped)
   std::vector<Graph> graphs;
   for (std::int64_t i : choose_samples(static_cast<std::int64_t>(train_which.size()), 8000, o.seed + 1))
     graphs.push_back(train_ds.at(train_which[static_cast<std::size_t>(i)]).graph);
-  return std::make_unique<Model>(Vocabulary::fit(graphs), o.config, encoder, dim, o.seed);
+  auto model = std::make_unique<Model>(Vocabulary::fit(graphs), o.config, encoder, dim, o.seed);
+  model->set_encoder_weights_hash(hash);
+  return model;
 }
 
 // Training of one model part: epochs of shuffled batches, validation at checkpoints (saving the
@@ -456,16 +483,23 @@ TrainReport train(const TrainOptions& o) {
   const bool existing = fs::exists(fs::path(o.out) / "config.json");
   if (o.resume && !fs::exists(fs::path(o.out) / "train_state"))
     throw Error(fmt::format("train: --resume, but '{}' holds no saved training state", o.out));
-  std::unique_ptr<Model> model = open_model(o, train_ds, train_which, existing);
+  std::int64_t kept_statistics = 0;
+  std::unique_ptr<Model> model = open_model(o, train_ds, train_which, existing, kept_statistics);
   Model& m = *model;
   logger()->info("train: reading {} training and {} validation samples of '{}'", train_which.size(), val_ds.size(),
                  o.data);
   SplitData train_data = prepare_split(train_ds, train_which, m);
   SplitData val_data = prepare_split(val_ds, choose_samples(val_ds.size(), 0, 0), m);
   if (train_data.samples.empty()) throw Error("train: no training sample fits the model's vocabulary and limits");
-  if (!existing) {
+  if (!existing) {  // (a model started from o.init keeps the statistics of the part it read already)
     at::Tensor c = train_data.conditions;
-    m.set_condition_statistics(c.mean(0), c.std(0));
+    at::Tensor mean = c.mean(0), sd = c.std(0);
+    if (kept_statistics > 0) {
+      const auto [m0, s0] = m.condition_statistics();
+      mean.narrow(0, 0, kept_statistics).copy_(m0.narrow(0, 0, kept_statistics));
+      sd.narrow(0, 0, kept_statistics).copy_(s0.narrow(0, 0, kept_statistics));
+    }
+    m.set_condition_statistics(mean, sd);
   }
   logger()->info("train: {} training sequences ({} structures, {} left out), {} validation", train_data.samples.size(),
                  train_data.structures.size(), train_data.skipped, val_data.samples.size());

@@ -65,15 +65,17 @@ GenerateResult generate(const Model& m, const Prompt& pr, const GenerateOptions&
   check_rank_name(o.rank);
   if (pr.image.defined() && !pr.text.empty()) throw EvalError("generate: give an image or a text prompt, not both");
   const bool text = !pr.text.empty();
-  const auto encoder = make_encoder(m.encoder());
-  if (encoder->dim() != m.condition_dim())
-    throw ModelError(fmt::format("generate: encoder '{}' gives {} numbers, the model reads {}", m.encoder(),
-                                 encoder->dim(), m.condition_dim()));
-  // The learned encoder: needed for text (unless the model's own encoder reads text) and for
-  // embedding ranking.
+  // The model's own encoder (with the weights it was trained on: check_encoder refuses others),
+  // and the texture descriptor that the "descriptor" ranking compares.
+  const auto encoder = make_encoder(m.encoder(), EncoderOptions{o.encoder_weights});
+  m.check_encoder(*encoder, "generate");
+  const auto texture = m.encoder() == "texture" ? std::unique_ptr<Encoder>() : make_encoder("texture");
+  const Encoder& descriptor = texture ? *texture : *encoder;
+  // The learned encoder: needed for text (its embedding ranks the candidates) and for embedding
+  // ranking.
   const bool want_embedding = o.rank == "embedding" || o.rank == "combined";
   std::unique_ptr<Encoder> learned;
-  if (!pr.empty()) learned = learned_encoder(o, want_embedding || (text && !encoder->has_text()));
+  if (!pr.empty()) learned = learned_encoder(o, want_embedding || text);
   // "auto": text prompts by embedding (the ranking that reads the text itself); image prompts by
   // both orders, which measured as close as the descriptor alone by the style loss while bringing
   // in what the prompt shows (docs/encoder.md, "Ranking").
@@ -83,7 +85,7 @@ GenerateResult generate(const Model& m, const Prompt& pr, const GenerateOptions&
                            : pr.image.defined() ? "combined"
                                                 : "embedding";
 
-  at::Tensor prompt, prompt_embedding;  // condition (1 x dim) and learned embedding (1 x D)
+  at::Tensor prompt, prompt_descriptor, prompt_embedding;  // condition (1 x dim), texture descriptor, embedding
   if (pr.image.defined()) {
     const at::Tensor& image = pr.image;
     if (image.dim() != 3 || image.size(0) < 1 || image.size(0) > 4 || image.size(1) < 16 || image.size(2) < 16)
@@ -94,9 +96,11 @@ GenerateResult generate(const Model& m, const Prompt& pr, const GenerateOptions&
     at::Tensor img = rgb_image(image.to(at::kFloat)).unsqueeze(0);
     if (!at::isfinite(img).all().item<bool>()) throw EvalError("generate: the prompt image has non-finite values");
     prompt = encoder->encode(img);  // 1 x dim
+    prompt_descriptor = texture ? texture->encode(img) : prompt;
     if (learned) prompt_embedding = learned->encode(img);
   } else if (text) {
     prompt_words(pr.text);  // a clear error for an unusable prompt, before anything else
+    const bool has_prior = learned->prior_target() == descriptor.name();
     if (encoder->has_text()) prompt = encoder->encode_text({pr.text});
     else {
       if (learned->prior_target() != m.encoder())
@@ -104,6 +108,14 @@ GenerateResult generate(const Model& m, const Prompt& pr, const GenerateOptions&
             fmt::format("generate: the learned encoder's prior predicts '{}' vectors, the model reads '{}'",
                         learned->prior_target().empty() ? "no" : learned->prior_target(), m.encoder()));
       prompt = learned->prior({pr.text}, m.encoder());
+    }
+    if (rank != "embedding") {
+      if (!has_prior)
+        throw ModelError(
+            fmt::format("generate: ranking '{}' compares texture descriptors, and the learned encoder "
+                        "holds no prior that predicts one from text (use --rank embedding)",
+                        rank));
+      prompt_descriptor = texture ? learned->prior({pr.text}, descriptor.name()) : prompt;
     }
     prompt_embedding = learned->encode_text({pr.text});
   }
@@ -142,7 +154,7 @@ GenerateResult generate(const Model& m, const Prompt& pr, const GenerateOptions&
       if (prompt.defined()) {
         const at::Tensor rendered = render(g.maps);
         if (rank != "embedding")
-          g.descriptor_distance = descriptor_distances(prompt, encoder->encode(rendered)).item<double>();
+          g.descriptor_distance = descriptor_distances(prompt_descriptor, descriptor.encode(rendered)).item<double>();
         if (prompt_embedding.defined())
           g.embedding_similarity = cosine_similarities(prompt_embedding, learned->encode(rendered)).item<double>();
       }
