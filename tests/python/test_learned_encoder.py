@@ -53,7 +53,7 @@ def test_generate_from_text():
     assert len(r["materials"]) == 2
     sims = [m["embedding_similarity"] for m in r["materials"]]
     assert sims == sorted(sims, reverse=True)
-    assert r["condition"].shape == (1, 300)
+    assert r["condition"].shape == (1, matgraph.Model.default().condition_dim)
     with pytest.raises(matgraph.EvalError):
         matgraph.generate(text="", n=1)
     with pytest.raises(matgraph.Error):

@@ -105,3 +105,29 @@ def test_default_model():
     assert m.trained("params")
     graphs = matgraph.generate(PROMPT, n=1, resolution=32)
     assert len(graphs) == 1
+
+
+def test_train_from_a_model_onto_the_joined_condition(trained, tmp_path):
+    try:
+        matgraph.encode_text("bricks")
+    except matgraph.ModelError:
+        pytest.skip("built without the learned encoder's weights")
+    data = tmp_path / "joined"
+    matgraph.build_dataset([p.parent for p in EXAMPLE_GRAPHS[:1]], data, variations=3, res=32, image_res=32, jobs=1,
+                           seed=2, encoder="texture+learned")
+    manifest = json.loads((data / "manifest.json").read_text())
+    assert manifest["settings"]["encoder"]["dim"] == 556
+    out = tmp_path / "widened"
+    matgraph.train(data, out, model="nodes", epochs=1, batch=8, max_steps=1, init=trained[0])
+    m = matgraph.Model.load(out)
+    assert m.encoder == "texture+learned" and m.condition_dim == 556
+    assert m.encoder_weights_hash == manifest["settings"]["encoder"]["weights_hash"]
+    info = json.loads(m.training_info)
+    assert info["init"]["from"] == str(trained[0]) and info["parts"]["nodes"]["data"] == str(data)
+    cond = matgraph.encode(str(PROMPT), m.encoder)
+    assert cond.shape == (1, 556)
+    graphs, _ = matgraph.sample(cond[0], n=2, model=m, seed=1)
+    assert len(graphs) == 2
+    # The texture model folder cannot be trained further on the joined dataset.
+    with pytest.raises(matgraph.ModelError, match="reads 'texture' conditions"):
+        matgraph.train(data, trained[0], model="nodes", epochs=1, batch=8, max_steps=1)

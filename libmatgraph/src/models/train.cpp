@@ -398,7 +398,8 @@ class PartTrainer {
       m_.set_trained(part_, true);
       info_["parts"][to_string(part_)] = {
           {"best_val_loss", best_}, {"val_loss", last_val_}, {"kept", o_.keep_best ? "best" : "last"},
-          {"epoch", epoch + 1},     {"step", step_},         {"parameters", m_.num_parameters(part_)}};
+          {"epoch", epoch + 1},     {"step", step_},         {"parameters", m_.num_parameters(part_)},
+          {"data", o_.data},        {"command", o_.command}};
       m_.set_training_info(info_.dump());
       m_.save(o_.out);
     }
@@ -509,6 +510,8 @@ TrainReport train(const TrainOptions& o) {
   json info = json::parse(m.training_info().empty() ? "{}" : m.training_info());
   info["data"] = o.data;
   if (!o.command.empty()) info["command"] = o.command;
+  if (!o.init.empty() && !existing)  // where the weights started, and that model's own record
+    info["init"] = {{"from", o.init}, {"training", json::parse(m.training_info().empty() ? "{}" : m.training_info())}};
   info["train_samples"] = train_data.samples.size();
   info["val_samples"] = val_data.samples.size();
   for (ModelPart part : o.parts)
