@@ -9,7 +9,8 @@ photograph's kind of material is judged by eye from the sheets and recorded besi
     PYTHONPATH=build/python /usr/bin/python3 scripts/evaluate_photos.py PHOTOS OLD NEW --out DIR
         [--candidates 30] [--seed 0]
 
-OLD, NEW: model folders, or `default`. Writes DIR/photos.png (every row), DIR/photos.json.
+OLD, NEW: model folders, or `default`. Writes DIR/photos.png (every row), DIR/photos_top1.png (the
+photograph and each model's first, two photographs a row, 96 px) and DIR/photos.json.
 """
 import argparse
 import json
@@ -73,6 +74,10 @@ def main():
         report["photos"].append(entry)
         print(f"{row['name']}: done", flush=True)
     mg.write_image(os.path.join(a.out, "photos.png"), mg.contact_sheet(tiles, 7, labels=labels))
+    small = lambda t: torch.nn.functional.interpolate(t.unsqueeze(0), size=(96, 96), mode="area")[0]
+    top1 = [j for i in range(0, len(tiles), 7) for j in (i, i + 1, i + 4)]
+    mg.write_image(os.path.join(a.out, "photos_top1.png"),
+                   mg.contact_sheet([small(tiles[j]) for j in top1], 6, labels=[labels[j] for j in top1]))
     with open(os.path.join(a.out, "photos.json"), "w") as f:
         json.dump(report, f, indent=1)
     return 0

@@ -47,11 +47,14 @@ ENCODER_WEIGHTS="${MODEL}_encoder/weights.safetensors"
 # 3. The joined condition, with the encoder just trained (its hash is recorded in the manifest).
 "$MG" dataset build --sources "${SOURCES[@]}" --out "${DS}_joined" --variations 200 --res 128 --jobs 2 \
   --encoder texture+learned --encoder-weights "$ENCODER_WEIGHTS"
-# 4. Stage 1's model widened onto it, its structure models fine-tuned; the condition MLPs learn 3x
-# faster, so that the new inputs are taken up without disturbing the rest (docs/model-card.md).
-J=("$MG" train --data "${DS}_joined" --out "$MODEL" --keep last --condition-lr-scale 3 --batch 64 --validations 2)
-"${J[@]}" --init "$TEXTURE_MODEL" --model nodes --epochs 3
-"${J[@]}" --model edges --epochs 2
+# 4. Stage 1's model widened onto it, its structure models fine-tuned (6 node and 4 edge epochs);
+# the condition MLPs learn 3x faster, and in 40 % of the samples the descriptor part reads its
+# mean (10 %: the learned part), so that the structure is also learned from the learned embedding
+# alone, which the descriptor otherwise makes redundant on training graphs (docs/model-card.md).
+J=("$MG" train --data "${DS}_joined" --out "$MODEL" --keep last --condition-lr-scale 3 --batch 64 --validations 2
+  --condition-block-dropout 0:300:0.4 --condition-block-dropout 300:556:0.1)
+"${J[@]}" --init "$TEXTURE_MODEL" --model nodes --epochs 6
+"${J[@]}" --model edges --epochs 4
 mkdir -p libmatgraph/data/models/default
 cp "$MODEL/config.json" "$MODEL/weights.safetensors" libmatgraph/data/models/default/
 PYTHONPATH="$BUILD_DIR/python" /usr/bin/python3 scripts/install_encoder.py "$ENCODER_WEIGHTS"

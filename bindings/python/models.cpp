@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "bindings.hpp"
@@ -134,9 +135,11 @@ void bind_models(py::module_& m) {
          std::optional<int> node_epochs, std::optional<int> edge_epochs, std::optional<int> param_epochs, int batch,
          double lr, bool resume, std::int64_t max_samples, std::uint64_t seed, int validations, py::object progress,
          double condition_lr_scale, const std::string& keep, std::int64_t max_steps,
-         const std::optional<std::filesystem::path>& init) {
+         const std::optional<std::filesystem::path>& init,
+         const std::vector<std::tuple<std::int64_t, std::int64_t, double>>& condition_block_dropout) {
         matgraph::TrainOptions o;
         if (init) o.init = init->string();
+        for (const auto& [b, e, p] : condition_block_dropout) o.condition_block_dropout.push_back({b, e, p});
         o.data = data.string();
         o.out = out.string();
         o.parts = parts_arg(model);
@@ -206,9 +209,11 @@ void bind_models(py::module_& m) {
       py::arg("seed") = 0, py::arg("validations") = 2, py::arg("progress") = py::none(),
       py::arg("condition_lr_scale") = 1.0, py::arg("keep") = "best", py::arg("max_steps") = 0,
       py::arg("init") = py::none(),
+      py::arg("condition_block_dropout") = std::vector<std::tuple<std::int64_t, std::int64_t, double>>{},
       "Trains 'nodes', 'edges', 'params' or 'all' on a dataset folder into a model folder (best validation\n"
       "checkpoint, or keep='last' for the latest; train_log.csv, loss.png). init: a model folder a new `out` starts\n"
-      "from (widened to a longer joined condition such as texture -> texture+learned).\n"
+      "from (widened to a longer joined condition such as texture -> texture+learned). condition_block_dropout:\n"
+      "[(begin, end, p)]: in a share p of the training samples those condition numbers read their mean.\n"
       "progress(dict) may return False to stop "
       "(resume=True continues).\n"
       "Returns a dict with one entry per part (losses, steps, seconds).");

@@ -3,6 +3,7 @@
 
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "cli/commands.hpp"
 #include "cli/progress.hpp"
@@ -17,8 +18,19 @@ struct TrainArgs {
   std::string model = "all";
   std::string keep = "best";
   int node_epochs = 0, edge_epochs = 0, param_epochs = 0;
+  std::vector<std::string> block_dropout;
   bool quiet = false;
 };
+
+// "BEGIN:END:P" -> a ConditionBlockDropout (range checks: train()).
+ConditionBlockDropout parse_block_dropout(const std::string& s) {
+  ConditionBlockDropout d;
+  char c1 = 0, c2 = 0;
+  std::istringstream in(s);
+  if (!(in >> d.begin >> c1 >> d.end >> c2 >> d.p) || c1 != ':' || c2 != ':' || !(in >> std::ws).eof())
+    throw CLI::ValidationError("--condition-block-dropout", "expected BEGIN:END:P (e.g. 300:556:0.5), got '" + s + "'");
+  return d;
+}
 
 }  // namespace
 
@@ -53,6 +65,9 @@ void add_train_command(CLI::App& app) {
                   "Validations per epoch (the weights of --keep are saved)")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
+  cmd->add_option("--condition-block-dropout", a->block_dropout,
+                  "BEGIN:END:P: in a share P of the training samples, condition numbers [BEGIN, END) read their "
+                  "training mean, so that each part of a joined condition is learned on its own (repeatable)");
   cmd->add_option("--init", a->o.init,
                   "Start a new model folder from this model (widened to a longer joined condition, e.g. texture -> "
                   "texture+learned)");
@@ -74,6 +89,11 @@ void add_train_command(CLI::App& app) {
     if (a->edge_epochs) o.part_epochs[ModelPart::Edges] = a->edge_epochs;
     if (a->param_epochs) o.part_epochs[ModelPart::Params] = a->param_epochs;
     o.keep_best = a->keep == "best";
+    std::string blocks;
+    for (const std::string& b : a->block_dropout) {
+      o.condition_block_dropout.push_back(parse_block_dropout(b));
+      blocks += " --condition-block-dropout " + b;
+    }
     o.threads = 0;  // the global --threads setting, which main applies
     o.command = "matgraph train --data " + o.data + " --out " + o.out + " --model " + a->model +
                 fmt::format(" --epochs {}", o.epochs) +
@@ -82,7 +102,7 @@ void add_train_command(CLI::App& app) {
                 (a->param_epochs ? fmt::format(" --param-epochs {}", a->param_epochs) : "") +
                 fmt::format(" --batch {} --lr {} --validations {}", o.batch, o.lr, o.validations_per_epoch) +
                 (o.max_samples ? fmt::format(" --max-samples {}", o.max_samples) : "") +
-                (o.init.empty() ? "" : " --init " + o.init) +
+                (o.init.empty() ? "" : " --init " + o.init) + blocks +
                 (o.max_steps ? fmt::format(" --max-steps {}", o.max_steps) : "") +
                 (o.condition_lr_scale != 1.0 ? fmt::format(" --condition-lr-scale {}", o.condition_lr_scale) : "") +
                 (o.keep_best ? "" : " --keep last") + fmt::format(" --seed {}", o.seed);

@@ -294,7 +294,7 @@ def train(
     edge_epochs: Optional[int] = None, param_epochs: Optional[int] = None, batch: int = 64, lr: float = 1e-3,
     resume: bool = False, max_samples: int = 0, seed: int = 0, validations: int = 2,
     progress: Optional[Callable[[Dict[str, Any]], Optional[bool]]] = None, condition_lr_scale: float = 1.0, keep: str = "best", max_steps: int = 0,
-    init: Optional[StrPath] = None,
+    init: Optional[StrPath] = None, condition_block_dropout: Sequence[Tuple[int, int, float]] = ...,
 ) -> Dict[str, Any]: ...
 def train_encoder(
     data: StrPath, out: StrPath, *, steps: int = 1500, batch: int = 128, lr: float = 2e-3,

@@ -521,6 +521,15 @@ TEST_CASE("a model widened onto a joined condition samples as before, trains on,
   o.epochs = 1;
   o.batch = 4;
   o.max_steps = 1;
+  // Blocks of the condition dropped in training: checked against the condition's length.
+  TrainOptions blocks = o;
+  blocks.out = mgtest::temp_path("_joined_blocks");
+  blocks.condition_block_dropout = {{300, 600, 0.5}};
+  CHECK_THROWS_WITH(train(blocks), Catch::Contains("condition block dropout 300:600"));
+  blocks.condition_block_dropout = {{0, 300, 1.0}};
+  CHECK_THROWS_WITH(train(blocks), Catch::Contains("p in [0, 1)"));
+  blocks.condition_block_dropout = {{0, 300, 0.5}, {300, 556, 0.2}};
+  CHECK(train(blocks).parts.at(0).steps == 1);
   train(o);
   Model t = Model::load(out.string());
   CHECK(t.encoder() == "texture+learned");

@@ -203,6 +203,15 @@ struct TrainProgress {
   double elapsed_s = 0.0, eta_s = 0.0;
 };
 
+/// During training, a block of the condition vector (numbers [begin, end)) replaced by its
+/// training mean in a share `p` of the samples: the model learns to read each part of a joined
+/// condition on its own (e.g. the learned embedding, [300, 556) of "texture+learned", where the
+/// descriptor alone already tells the training graphs apart). Sampling is unchanged.
+struct ConditionBlockDropout {
+  std::int64_t begin = 0, end = 0;
+  double p = 0.0;
+};
+
 /// Settings of train().
 struct TrainOptions {
   std::string data;  ///< dataset folder (matgraph dataset build)
@@ -216,6 +225,8 @@ struct TrainOptions {
   /// Learning-rate multiplier of the condition MLPs ("*.cond.*" tensors), so that fine-tuning can
   /// strengthen how much a part reads the prompt without disturbing the rest.
   double condition_lr_scale = 1.0;
+  /// Blocks of the condition dropped independently in training samples (ConditionBlockDropout).
+  std::vector<ConditionBlockDropout> condition_block_dropout;
   /// Epochs per part where set (e.g. cheap node and edge models trained longer).
   std::map<ModelPart, int> part_epochs;
   /// Validation this many times per epoch (at least once, at its end).

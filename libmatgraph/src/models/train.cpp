@@ -354,7 +354,8 @@ class PartTrainer {
       // (a shorter epoch counts its missing steps as done)
       Batch b = k < n_batches
                     ? make_batch(part_, train_, batches[static_cast<std::size_t>(k)], m_.vocabulary(),
-                                 m_.config().condition_dropout, o_.seed + static_cast<std::uint64_t>(step_) * 31ULL)
+                                 m_.config().condition_dropout, o_.seed + static_cast<std::uint64_t>(step_) * 31ULL,
+                                 o_.condition_block_dropout, fill_)
                     : Batch{};
       if (b.count > 0) train_step(b);
       ++step_;
@@ -443,6 +444,7 @@ class PartTrainer {
 
   const TrainOptions& o_;
   Model& m_;
+  at::Tensor fill_ = m_.condition_statistics().first;  // what a dropped condition block reads
   const ModelPart part_;
   const SplitData& train_;
   const SplitData& val_;
@@ -487,6 +489,11 @@ TrainReport train(const TrainOptions& o) {
   std::int64_t kept_statistics = 0;
   std::unique_ptr<Model> model = open_model(o, train_ds, train_which, existing, kept_statistics);
   Model& m = *model;
+  for (const ConditionBlockDropout& d : o.condition_block_dropout)
+    if (d.begin < 0 || d.end <= d.begin || d.end > m.condition_dim() || !(d.p >= 0.0 && d.p < 1.0))
+      throw Error(
+          fmt::format("train: condition block dropout {}:{}:{} must have 0 <= begin < end <= {} and p in [0, 1)",
+                      d.begin, d.end, d.p, m.condition_dim()));
   logger()->info("train: reading {} training and {} validation samples of '{}'", train_which.size(), val_ds.size(),
                  o.data);
   SplitData train_data = prepare_split(train_ds, train_which, m);

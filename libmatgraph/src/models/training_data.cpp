@@ -220,7 +220,8 @@ void fill_params(Batch& b, const std::vector<const Structure*>& st, std::int64_t
 }  // namespace
 
 Batch make_batch(ModelPart part, const SplitData& data, const std::vector<std::int64_t>& idx, const Vocabulary& vocab,
-                 double dropout, std::uint64_t seed) {
+                 double dropout, std::uint64_t seed, const std::vector<ConditionBlockDropout>& blocks,
+                 const at::Tensor& fill) {
   const auto B = static_cast<std::int64_t>(idx.size());
   Batch b;
   std::vector<std::int64_t> rows;
@@ -237,6 +238,15 @@ Batch make_batch(ModelPart part, const SplitData& data, const std::vector<std::i
     std::bernoulli_distribution drop(dropout);
     auto u = b.use_null.accessor<bool, 1>();
     for (std::int64_t k = 0; k < B; ++k) u[k] = drop(rng);
+  }
+  if (!blocks.empty()) {
+    std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ULL);
+    for (const ConditionBlockDropout& d : blocks) {
+      std::bernoulli_distribution drop(d.p);
+      for (std::int64_t k = 0; k < B; ++k)
+        if (drop(rng))
+          b.condition[k].narrow(0, d.begin, d.end - d.begin).copy_(fill.narrow(0, d.begin, d.end - d.begin));
+    }
   }
   if (part == ModelPart::Nodes) fill_nodes(b, st, B);
   else if (part == ModelPart::Edges) fill_edges(b, st, B);

@@ -45,9 +45,12 @@ struct Batch {
   std::int64_t count = 0;  // predicted tokens
 };
 
-/// Builds the batch of samples `idx`; `dropout` the share given the "no condition" vector.
+/// Builds the batch of samples `idx`; `dropout` the share given the "no condition" vector;
+/// `blocks` parts of the condition replaced by `fill` (the training mean) in their share of the
+/// other samples.
 Batch make_batch(ModelPart part, const SplitData& data, const std::vector<std::int64_t>& idx, const Vocabulary& vocab,
-                 double dropout, std::uint64_t seed);
+                 double dropout, std::uint64_t seed, const std::vector<ConditionBlockDropout>& blocks = {},
+                 const at::Tensor& fill = {});
 
 /// Mean cross-entropy of a batch (the sum of the type and depth terms for nodes) and the
 /// predicted-token count it averages over.
