@@ -73,13 +73,14 @@ def main():
                 mats[0]["graph"].save(os.path.join(a.out, f"{row['name']}_{name}_top.json"))
         report["photos"].append(entry)
         print(f"{row['name']}: done", flush=True)
+    with open(os.path.join(a.out, "photos.json"), "w") as f:
+        json.dump(report, f, indent=1)
     mg.write_image(os.path.join(a.out, "photos.png"), mg.contact_sheet(tiles, 7, labels=labels))
-    small = lambda t: torch.nn.functional.interpolate(t.unsqueeze(0), size=(96, 96), mode="area")[0]
+    small = lambda t: torch.nn.functional.interpolate(t.reshape(1, 3, t.shape[-2], t.shape[-1]), size=(96, 96),
+                                                      mode="area")[0]
     top1 = [j for i in range(0, len(tiles), 7) for j in (i, i + 1, i + 4)]
     mg.write_image(os.path.join(a.out, "photos_top1.png"),
                    mg.contact_sheet([small(tiles[j]) for j in top1], 6, labels=[labels[j] for j in top1]))
-    with open(os.path.join(a.out, "photos.json"), "w") as f:
-        json.dump(report, f, indent=1)
     return 0
 
 
