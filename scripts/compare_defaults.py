@@ -12,7 +12,7 @@ names its graph); 5 text-conditioned samples per model, and 5 unconditional ones
 model, judged against the sample's own render.
 
     PYTHONPATH=build/python /usr/bin/python3 scripts/compare_defaults.py DATASET OLD NEW
-        [--prompts 60] [--skip-text] [--out report.json]
+        [--prompts 60] [--offset 0] [--skip-text] [--out report.json]
 
 OLD, NEW: model folders, or `default` (the built-in model).
 """
@@ -67,6 +67,8 @@ def main():
     ap.add_argument("old")
     ap.add_argument("new")
     ap.add_argument("--prompts", type=int, default=60, help="validation samples used (spread over the split)")
+    ap.add_argument("--offset", type=int, default=0,
+                    help="first validation sample of the spread (another offset: another set of prompts)")
     ap.add_argument("--skip-text", action="store_true")
     ap.add_argument("--out", default=None)
     a = ap.parse_args()
@@ -75,8 +77,8 @@ def main():
     va = mg.Dataset(a.data, "val")
     caps = va.captions()
     step = max(1, len(va) // a.prompts)
-    sel = list(range(0, len(va), step))[: a.prompts]
-    report = {"data": a.data, "old": a.old, "new": a.new, "prompts": len(sel),
+    sel = list(range(a.offset % step, len(va), step))[: a.prompts]
+    report = {"data": a.data, "old": a.old, "new": a.new, "prompts": len(sel), "offset": a.offset,
               "encoders": {k: m.encoder for k, m in models.items()},
               "judges": "style loss 'default' and squared texture-descriptor distance"}
     image_rows = {k: [] for k in models}
