@@ -224,44 +224,39 @@ std::unique_ptr<Model> open_model(const TrainOptions& o, const Dataset& train_ds
   const std::string encoder = enc.at("name").get<std::string>();
   const std::int64_t dim = enc.at("dim").get<std::int64_t>();
   const std::string hash = enc.value("weights_hash", std::string());
-  auto check = [&](const Model& model, const std::string& where) {
-    if (model.encoder() != encoder || model.condition_dim() != dim)
-      throw ModelError(fmt::format("train: the model in '{}' reads '{}' conditions ({}), the dataset has '{}' ({})",
-                                   where, model.encoder(), model.condition_dim(), encoder, dim));
-    if (!model.encoder_weights_hash().empty() && !hash.empty() && model.encoder_weights_hash() != hash)
-      throw ModelError(fmt::format(
-          "train: the model in '{}' reads '{}' vectors of the encoder weights {}, the dataset's are of weights {}",
-          where, encoder, model.encoder_weights_hash(), hash));
-    // Graph formats differ in what parameter values mean, not in node types or edges: an older
-    // model's node and edge parts may be trained on today's graphs, its parameter part not.
-    const bool params = std::find(o.parts.begin(), o.parts.end(), ModelPart::Params) != o.parts.end();
-    if (model.graph_format() != kGraphFormatVersion && params)
-      throw ModelError(fmt::format(
-          "train: the model in '{}' speaks graph format {}, the dataset's graphs are read as format {}: training its "
-          "parameter model further would mix two meanings of the same parameters; train a new model (another "
-          "output folder), or train only its node and edge models",
-          where, model.graph_format(), kGraphFormatVersion));
-  };
+  std::unique_ptr<Model> model;
+  std::string where = o.out;
   if (existing) {
-    auto model = std::make_unique<Model>(Model::load(o.out));
-    check(*model, o.out);
-    if (model->encoder_weights_hash().empty()) model->set_encoder_weights_hash(hash);
-    return model;
-  }
-  if (!o.init.empty()) {
-    auto model = std::make_unique<Model>(Model::load(o.init));
+    model = std::make_unique<Model>(Model::load(o.out));
+  } else if (!o.init.empty()) {
+    where = o.init;
+    model = std::make_unique<Model>(Model::load(o.init));
     kept_statistics = model->condition_dim();
     if (model->encoder() != encoder) model = std::make_unique<Model>(model->with_condition(encoder, dim, hash));
-    check(*model, o.init);
-    if (model->encoder_weights_hash().empty()) model->set_encoder_weights_hash(hash);
-    return model;
+  } else {
+    // (ranges beyond the vocabulary's are clamped)
+    std::vector<Graph> graphs;
+    for (std::int64_t i : choose_samples(static_cast<std::int64_t>(train_which.size()), 8000, o.seed + 1))
+      graphs.push_back(train_ds.at(train_which[static_cast<std::size_t>(i)]).graph);
+    model = std::make_unique<Model>(Vocabulary::fit(graphs), o.config, encoder, dim, o.seed);
   }
-  // (ranges beyond the vocabulary's are clamped)
-  std::vector<Graph> graphs;
-  for (std::int64_t i : choose_samples(static_cast<std::int64_t>(train_which.size()), 8000, o.seed + 1))
-    graphs.push_back(train_ds.at(train_which[static_cast<std::size_t>(i)]).graph);
-  auto model = std::make_unique<Model>(Vocabulary::fit(graphs), o.config, encoder, dim, o.seed);
-  model->set_encoder_weights_hash(hash);
+  if (model->encoder() != encoder || model->condition_dim() != dim)
+    throw ModelError(fmt::format("train: the model in '{}' reads '{}' conditions ({}), the dataset has '{}' ({})",
+                                 where, model->encoder(), model->condition_dim(), encoder, dim));
+  if (!model->encoder_weights_hash().empty() && !hash.empty() && model->encoder_weights_hash() != hash)
+    throw ModelError(fmt::format(
+        "train: the model in '{}' reads '{}' vectors of the encoder weights {}, the dataset's are of weights {}", where,
+        encoder, model->encoder_weights_hash(), hash));
+  // Graph formats differ in what parameter values mean, not in node types or edges: an older
+  // model's node and edge parts may be trained on today's graphs, its parameter part not.
+  const bool params = std::find(o.parts.begin(), o.parts.end(), ModelPart::Params) != o.parts.end();
+  if (model->graph_format() != kGraphFormatVersion && params)
+    throw ModelError(fmt::format(
+        "train: the model in '{}' speaks graph format {}, the dataset's graphs are read as format {}: training its "
+        "parameter model further would mix two meanings of the same parameters; train a new model (another "
+        "output folder), or train only its node and edge models",
+        where, model->graph_format(), kGraphFormatVersion));
+  if (model->encoder_weights_hash().empty()) model->set_encoder_weights_hash(hash);
   return model;
 }
 
@@ -515,10 +510,10 @@ TrainReport train(const TrainOptions& o) {
   TrainReport rep;
   std::vector<LogRow> rows = o.resume ? read_log(o.out) : std::vector<LogRow>{};
   json info = json::parse(m.training_info().empty() ? "{}" : m.training_info());
+  if (!o.init.empty() && !existing)  // where the weights started, and that model's own record
+    info["init"] = {{"from", o.init}, {"training", json(info)}};
   info["data"] = o.data;
   if (!o.command.empty()) info["command"] = o.command;
-  if (!o.init.empty() && !existing)  // where the weights started, and that model's own record
-    info["init"] = {{"from", o.init}, {"training", json::parse(m.training_info().empty() ? "{}" : m.training_info())}};
   info["train_samples"] = train_data.samples.size();
   info["val_samples"] = val_data.samples.size();
   for (ModelPart part : o.parts)
