@@ -28,17 +28,24 @@ at::Tensor sample_wrap(const at::Tensor& img, const at::Tensor& u, const at::Ten
   at::Tensor x = u * static_cast<double>(W) - 0.5;
   at::Tensor y = v * static_cast<double>(H) - 0.5;
   if (!bilinear) {
-    at::Tensor ix = at::remainder(at::round(x), W).to(at::kLong);
-    at::Tensor iy = at::remainder(at::round(y), H).to(at::kLong);
+    at::Tensor ix = wrap(at::round(x), W).to(at::kLong);
+    at::Tensor iy = wrap(at::round(y), H).to(at::kLong);
     return gather(iy, ix);
   }
   at::Tensor x0 = at::floor(x.detach()), y0 = at::floor(y.detach());
   at::Tensor fx = x - x0, fy = y - y0;
-  at::Tensor ix0 = at::remainder(x0, W).to(at::kLong), iy0 = at::remainder(y0, H).to(at::kLong);
-  at::Tensor ix1 = at::remainder(ix0 + 1, W), iy1 = at::remainder(iy0 + 1, H);
+  at::Tensor ix0 = wrap(x0, W).to(at::kLong), iy0 = wrap(y0, H).to(at::kLong);
+  at::Tensor ix1 = wrap(x0 + 1.0, W).to(at::kLong), iy1 = wrap(y0 + 1.0, H).to(at::kLong);
   at::Tensor top = mix(gather(iy0, ix0), gather(iy0, ix1), fx);
   at::Tensor bottom = mix(gather(iy1, ix0), gather(iy1, ix1), fx);
   return mix(top, bottom, fy);
+}
+
+at::Tensor pick(const at::Tensor& table, const at::Tensor& idx) {
+  const std::int64_t B = table.size(0), n = table.size(1), M = idx.numel();
+  at::Tensor flat = idx.reshape({M});
+  if (B > 1) flat = (flat.view({1, M}) + at::arange(B, flat.options()).view({B, 1}) * n).view({B * M});
+  return table.reshape({B * n}).index_select(0, flat).view({B, M});
 }
 
 std::pair<at::Tensor, at::Tensor> gradient_wrap(const at::Tensor& img, bool sobel) {
@@ -140,13 +147,15 @@ at::Tensor perlin(std::int64_t res, std::int64_t cells, const at::Tensor& angles
   at::Tensor x = u * static_cast<double>(cells), y = v * static_cast<double>(cells);
   at::Tensor x0 = at::floor(x), y0 = at::floor(y);
   at::Tensor fx = (x - x0).reshape({1, res * res}), fy = (y - y0).reshape({1, res * res});
-  at::Tensor ix0 = at::remainder(x0, cells).to(at::kLong).reshape({res * res});
-  at::Tensor iy0 = at::remainder(y0, cells).to(at::kLong).reshape({res * res});
-  at::Tensor ix1 = at::remainder(ix0 + 1, cells), iy1 = at::remainder(iy0 + 1, cells);
+  const double fc = static_cast<double>(cells);
+  at::Tensor ix0 = wrap(x0, fc).to(at::kLong).reshape({res * res});
+  at::Tensor iy0 = wrap(y0, fc).to(at::kLong).reshape({res * res});
+  at::Tensor ix1 = wrap(x0 + 1.0, fc).to(at::kLong).reshape({res * res});
+  at::Tensor iy1 = wrap(y0 + 1.0, fc).to(at::kLong).reshape({res * res});
   at::Tensor gx = at::cos(angles), gy = at::sin(angles);  // B x cells^2
   auto corner = [&](const at::Tensor& iy, const at::Tensor& ix, double ox, double oy) {
     at::Tensor idx = iy * cells + ix;
-    return gx.index_select(1, idx) * (fx - ox) + gy.index_select(1, idx) * (fy - oy);
+    return pick(gx, idx) * (fx - ox) + pick(gy, idx) * (fy - oy);
   };
   at::Tensor wx = fade(fx), wy = fade(fy);
   at::Tensor n0 = mix(corner(iy0, ix0, 0, 0), corner(iy0, ix1, 1, 0), wx);
@@ -305,13 +314,13 @@ Worley worley(std::int64_t res, std::int64_t cells, std::int64_t seed, const at:
   for (int dy = -1; dy <= 1; ++dy)
     for (int dx = -1; dx <= 1; ++dx) {
       at::Tensor nx = cx + dx, ny = cy + dy;
-      at::Tensor idx = (at::remainder(ny, fs) * fs + at::remainder(nx, fs)).to(at::kLong).reshape({R * R});
-      at::Tensor px = nx + 0.5 + jit * jx.index_select(1, idx);
-      at::Tensor py = ny + 0.5 + jit * jy.index_select(1, idx);
+      at::Tensor idx = (wrap(ny, fs) * fs + wrap(nx, fs)).to(at::kLong).reshape({R * R});
+      at::Tensor px = nx + 0.5 + jit * pick(jx, idx);
+      at::Tensor py = ny + 0.5 + jit * pick(jy, idx);
       at::Tensor d = at::sqrt((px - x) * (px - x) + (py - y) * (py - y) + 1e-12);
       at::Tensor closer = d < f1;
       f2 = at::where(closer, f1, at::minimum(f2, d));
-      cellv = at::where(closer, val.index_select(1, idx).expand({B, R * R}), cellv);
+      cellv = at::where(closer, pick(val, idx).expand({B, R * R}), cellv);
       f1 = at::where(closer, d, f1);
     }
   return {f1.view({B, 1, R, R}), f2.view({B, 1, R, R}), cellv.view({B, 1, R, R})};

@@ -53,6 +53,15 @@ std::vector<double> uniform_table(std::int64_t seed, std::int64_t n);
 /// The same as a tensor of shape `shape` (numel = n) in the given options.
 at::Tensor uniform_tensor(std::int64_t seed, at::IntArrayRef shape, const at::TensorOptions& o);
 
+/// x mod n for floating tensors, in [0, n) (x - n floor(x / n); the derivative in x is 1). ATen's
+/// remainder is an unvectorised fmod loop, about 3x slower on images.
+inline at::Tensor wrap(const at::Tensor& x, double n) { return x - at::floor(x / n) * n; }
+
+/// table (B x n, or 1 x n) read at the cell indices idx (int64, any shape, M elements; the same
+/// for every item): B x M. A one-dimensional index_select, whose backward is a plain loop (the
+/// backward of index_select along dimension 1 slices the table once per index: 20x slower).
+at::Tensor pick(const at::Tensor& table, const at::Tensor& idx);
+
 /// Linear interpolation a + (b - a) t.
 inline at::Tensor mix(const at::Tensor& a, const at::Tensor& b, const at::Tensor& t) { return a + (b - a) * t; }
 

@@ -14,7 +14,7 @@ std::array<at::Tensor, 3> rgb_to_hsl(const at::Tensor& rgb) {
   at::Tensor dd = at::clamp(d, 1e-7, 1e9);
   at::Tensor s = at::where(d < 1e-7, at::zeros_like(d), d / at::clamp(1.0 - at::abs(2.0 * l - 1.0), 1e-7, 1e9));
   at::Tensor h =
-      at::where(mx == r, at::remainder((g - b) / dd, 6.0), at::where(mx == g, (b - r) / dd + 2.0, (r - g) / dd + 4.0)) /
+      at::where(mx == r, ops::wrap((g - b) / dd, 6.0), at::where(mx == g, (b - r) / dd + 2.0, (r - g) / dd + 4.0)) /
       6.0;
   h = at::where(d < 1e-7, at::zeros_like(h), h);
   return {h, at::clamp(s, 0.0, 1.0), l};
@@ -23,7 +23,7 @@ std::array<at::Tensor, 3> rgb_to_hsl(const at::Tensor& rgb) {
 at::Tensor hsl_to_rgb(const at::Tensor& h, const at::Tensor& s, const at::Tensor& l) {
   at::Tensor a = s * at::minimum(l, 1.0 - l);
   auto f = [&](double n) {
-    at::Tensor k = at::remainder(n + h * 12.0, 12.0);
+    at::Tensor k = ops::wrap(n + h * 12.0, 12.0);
     return l - a * at::clamp(at::minimum(k - 3.0, 9.0 - k), -1.0, 1.0);
   };
   return at::cat({f(0), f(8), f(4)}, 1);

@@ -28,11 +28,11 @@ inline std::pair<at::Tensor, at::Tensor> facets(NodeContext& c, std::int64_t S, 
   for (int dy = -1; dy <= 1; ++dy)
     for (int dx = -1; dx <= 1; ++dx) {
       at::Tensor nx = cx + dx, ny = cy + dy;
-      at::Tensor idx = (at::remainder(ny, fs) * fs + at::remainder(nx, fs)).to(at::kLong).reshape({R * R});
-      at::Tensor px = nx + 0.5 + jitter * jx.index_select(1, idx), py = ny + 0.5 + jitter * jy.index_select(1, idx);
+      at::Tensor idx = (ops::wrap(ny, fs) * fs + ops::wrap(nx, fs)).to(at::kLong).reshape({R * R});
+      at::Tensor px = nx + 0.5 + jitter * ops::pick(jx, idx), py = ny + 0.5 + jitter * ops::pick(jy, idx);
       at::Tensor ox = x - px, oy = y - py;
       at::Tensor d = at::sqrt(ox * ox + oy * oy + 1e-12);
-      at::Tensor plane = base.index_select(1, idx) + gx.index_select(1, idx) * ox + gy.index_select(1, idx) * oy;
+      at::Tensor plane = ops::pick(base, idx) + ops::pick(gx, idx) * ox + ops::pick(gy, idx) * oy;
       at::Tensor closer = d < f1;
       f2 = at::where(closer, f1, at::minimum(f2, d));
       val = at::where(closer, plane.expand({B, R * R}), val);

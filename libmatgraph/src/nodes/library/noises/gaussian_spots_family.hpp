@@ -35,10 +35,10 @@ inline NodeType make_gauss_spots(const char* name, const char* doc, std::int64_t
     for (int dy = -2; dy <= 2; ++dy)
       for (int dx = -2; dx <= 2; ++dx) {
         at::Tensor nx = cx + dx, ny = cy + dy;
-        at::Tensor idx = (at::remainder(ny, fs) * fs + at::remainder(nx, fs)).to(at::kLong).reshape({R * R});
-        at::Tensor ox = x - (nx + 0.5 + jx.index_select(1, idx)), oy = y - (ny + 0.5 + jy.index_select(1, idx));
-        at::Tensor s = sg.index_select(1, idx);
-        out = out + amp.index_select(1, idx) * at::exp(-(ox * ox + oy * oy) / (2.0 * s * s));
+        at::Tensor idx = (ops::wrap(ny, fs) * fs + ops::wrap(nx, fs)).to(at::kLong).reshape({R * R});
+        at::Tensor ox = x - (nx + 0.5 + ops::pick(jx, idx)), oy = y - (ny + 0.5 + ops::pick(jy, idx));
+        at::Tensor s = ops::pick(sg, idx);
+        out = out + ops::pick(amp, idx) * at::exp(-(ox * ox + oy * oy) / (2.0 * s * s));
       }
     c.outputs = {at::clamp(out, 0.0, 1.0).view({1, 1, R, R}).expand({c.batch, 1, R, R}).contiguous()};
   };

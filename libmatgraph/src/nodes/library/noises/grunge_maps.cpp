@@ -44,8 +44,8 @@ at::Tensor grunge_borders(std::int64_t res, std::int64_t seed, std::int64_t S, c
   for (int dy = -1; dy <= 1; ++dy)
     for (int dx = -1; dx <= 1; ++dx) {
       at::Tensor nx = cx + dx, ny = cy + dy;
-      at::Tensor idx = (at::remainder(ny, fs) * fs + at::remainder(nx, fs)).to(at::kLong).reshape({res * res});
-      at::Tensor ox = x - (nx + 0.5 + jx.index_select(1, idx)), oy = y - (ny + 0.5 + jy.index_select(1, idx));
+      at::Tensor idx = (ops::wrap(ny, fs) * fs + ops::wrap(nx, fs)).to(at::kLong).reshape({res * res});
+      at::Tensor ox = x - (nx + 0.5 + ops::pick(jx, idx)), oy = y - (ny + 0.5 + ops::pick(jy, idx));
       at::Tensor d = at::sqrt(ox * ox + oy * oy + 1e-12);
       at::Tensor closer = d < f1;
       f2 = at::where(closer, f1, at::minimum(f2, d));

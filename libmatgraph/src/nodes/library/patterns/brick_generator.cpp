@@ -75,14 +75,14 @@ NodeType make_brick_generator() {
     at::Tensor u = u0.reshape({1, R * R}), v = v0.reshape({1, R * R});
     // Rows, with alternating heights.
     Cells row = alternate(v * static_cast<double>(ny), comp("Middle_Size", 1), ny);
-    at::Tensor row_id = at::remainder(row.index, static_cast<double>(ny)).to(at::kLong);
+    at::Tensor row_id = ops::wrap(row.index, static_cast<double>(ny)).to(at::kLong);
     at::Tensor rnd_row = ops::uniform_tensor(seed + 11, {ny}, o);
     at::Tensor row_rand = rnd_row.index_select(0, row_id.reshape({-1})).view(row_id.sizes());
     // Columns: shifted per row, then alternating widths.
-    at::Tensor odd = at::remainder(row.index, 2.0);
+    at::Tensor odd = ops::wrap(row.index, 2.0);
     at::Tensor X = u * static_cast<double>(nx) + comp("Offset", 0) * odd + comp("Offset", 1) * row_rand;
     Cells col = alternate(X, comp("Middle_Size", 0), nx);
-    at::Tensor col_id = at::remainder(col.index, static_cast<double>(nx)).to(at::kLong);
+    at::Tensor col_id = ops::wrap(col.index, static_cast<double>(nx)).to(at::kLong);
     // (B or 1) x R^2: rows and columns may depend on the batch through different parameters.
     at::Tensor brick2d = row_id * nx + col_id;
     at::Tensor brick = brick2d.reshape({-1});

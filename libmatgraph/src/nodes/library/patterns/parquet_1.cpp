@@ -27,7 +27,7 @@ NodeType make_parquet_1() {
     const double T = 4.0, P = 3.0;
     at::Tensor a = u * T, b = v * T;
     at::Tensor i = at::floor(a), j = at::floor(b);
-    at::Tensor horiz = (at::remainder(i + j, 2.0) < 1.0);
+    at::Tensor horiz = (ops::wrap(i + j, 2.0) < 1.0);
     at::Tensor fa = a - i, fb = b - j;
     at::Tensor across = at::where(horiz, fb, fa) * P;  // plank coordinate across the planks
     at::Tensor along = at::where(horiz, fa, fb);

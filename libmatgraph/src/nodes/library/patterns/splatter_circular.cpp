@@ -44,7 +44,7 @@ NodeType make_splatter_circular() {
     for (std::int64_t k = 0; k < N; ++k) {
       at::Tensor th = rot + 2.0 * M_PI * static_cast<double>(k) / static_cast<double>(N);
       at::Tensor cx = 0.5 + rad * at::sin(th) + pr * (r1[k] - 0.5), cy = 0.5 - rad * at::cos(th) + pr * (r2[k] - 0.5);
-      at::Tensor dx = at::remainder(u - cx + 0.5, 1.0) - 0.5, dy = at::remainder(v - cy + 0.5, 1.0) - 0.5;
+      at::Tensor dx = ops::wrap(u - cx + 0.5, 1.0) - 0.5, dy = ops::wrap(v - cy + 0.5, 1.0) - 0.5;
       at::Tensor a = face ? th : at::zeros_like(th);
       at::Tensor ca = at::cos(a), sa = at::sin(a);
       at::Tensor along = dx * ca + dy * sa, across = -dx * sa + dy * ca;

@@ -23,7 +23,7 @@ inline at::Tensor splat(const at::Tensor& x, const at::Tensor& y, const at::Tens
   at::Tensor out = at::zeros({B * R * R}, x.options());
   for (int dy = 0; dy <= 1; ++dy)
     for (int dx = 0; dx <= 1; ++dx) {
-      at::Tensor ix = at::remainder(x0 + dx, r).to(at::kLong), iy = at::remainder(y0 + dy, r).to(at::kLong);
+      at::Tensor ix = ops::wrap(x0 + dx, r).to(at::kLong), iy = ops::wrap(y0 + dy, r).to(at::kLong);
       at::Tensor wt = w * (dx ? tx : 1.0 - tx) * (dy ? ty : 1.0 - ty);
       out = out.index_add(0, (base + iy * R + ix).reshape({-1}), wt.reshape({-1}));
     }
@@ -195,7 +195,7 @@ inline at::Tensor preset_strokes(NodeContext& c, const StrokePreset& p, std::int
   const std::int64_t N = side * side;
   const std::int64_t sd = c.seed();
   at::Tensor idx = at::arange(N, o);
-  at::Tensor gx = (at::remainder(idx, static_cast<double>(side)) + 0.5) / static_cast<double>(side);
+  at::Tensor gx = (ops::wrap(idx, static_cast<double>(side)) + 0.5) / static_cast<double>(side);
   at::Tensor gy = (at::floor(idx / static_cast<double>(side)) + 0.5) / static_cast<double>(side);
   Strokes s;
   s.cx = (gx.view({1, N}) + jitter * (rnd(sd + 1, N, o) - 0.5) / static_cast<double>(side)).expand({B, N});

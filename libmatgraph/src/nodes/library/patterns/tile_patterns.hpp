@@ -242,21 +242,65 @@ inline NodeType make_tile_generator() {
         half * (rotated ? std::sqrt(2.0) * aspect : 1.0) + 0.5 * std::max(maxv(pr_x), maxv(pr_y)) + maxv(offr);
     const int span = std::min(4, static_cast<int>(std::ceil(std::max(reach - 0.5, 0.0) - 1e-9)));
 
+    // Every tile is zero outside its pattern box grown by half a pixel (each shape, its antialiased
+    // edge and the copy mode's cover; the disc-like shapes' edges, antialiased along the radius,
+    // reach further along the longer side, by the factor `grow` below), so at each neighbour
+    // offset only the pixels the tile there can reach are evaluated: a cheap, gradient-free pass
+    // over the tile geometry finds them, the pattern math runs on that subset (B x P), and the
+    // results go back into the image. Exact: the pixels left out would add zero (or keep `out` as
+    // it is) with zero gradient.
+    const bool radial_edge = kind == 2 || kind == 5 || kind == 12 || kind == 13;
+    const bool turned = maxv(at::abs(rot)) > 0.0 || maxv(at::abs(rot_r)) > 0.0 || turn_random;
+    const at::Tensor Xd = X.detach(), Yd = Y.detach();
+    // The pixels (flat indices, or undefined for all of them) the tile at offset (dr, dc) may reach.
+    auto reached = [&](int dr, int dc) -> std::pair<bool, at::Tensor> {
+      at::NoGradGuard no_grad;
+      at::Tensor row = row0 + dr;
+      at::Tensor rowi = ops::wrap(row, fny), odd = ops::wrap(row, 2.0);
+      at::Tensor rr = rnd_row.expand({B, ny}).gather(1, rowi.to(at::kLong).expand({B, R * R}));
+      at::Tensor xs = Xd - (odd * offset.detach() + offr.detach() * rr);
+      at::Tensor col = at::floor(xs) + dc;
+      at::Tensor idx = (rowi * fnx + ops::wrap(col, fnx)).to(at::kLong).expand({B, R * R});
+      auto pick = [&](const at::Tensor& tab) { return tab.expand({B, n}).gather(1, idx); };
+      at::Tensor cdx = (xs - col - 0.5 - pr_x.detach() * pick(rnd_x)) / fnx;  // UV
+      at::Tensor cdy = (Yd - row - 0.5 - pr_y.detach() * pick(rnd_y)) / fny;
+      at::Tensor shrink = scale.detach() * (1.0 - srand.detach() * pick(rnd_s));
+      at::Tensor hx = 0.5 * at::clamp(1.0 - gap_x.detach() - gap_xr.detach() * pick(rnd_gx), 0.0, 1e9) *
+                      (1.0 + mid_x.detach() * odd) * shrink;
+      at::Tensor hy = 0.5 * at::clamp(1.0 - gap_y.detach() - gap_yr.detach() * pick(rnd_gy), 0.0, 1e9) *
+                      (1.0 + mid_y.detach() * odd) * shrink;
+      at::Tensor hxu = at::clamp(hx / fnx, 1e-6, 1e9), hyu = at::clamp(hy / fny, 1e-6, 1e9);
+      at::Tensor grow = radial_edge ? 1.0 + 0.5 * px / at::minimum(hxu, hyu) : at::ones_like(hxu);
+      const double margin = 1.01 * px;
+      at::Tensor hit = turned ? at::sqrt(cdx * cdx + cdy * cdy) <= at::sqrt(hxu * hxu + hyu * hyu) * grow + margin
+                               : (at::abs(cdx) <= hxu * grow + margin) & (at::abs(cdy) <= hyu * grow + margin);
+      hit = hit.any(0);
+      const std::int64_t count = hit.sum().item<std::int64_t>();
+      if (count == 0) return {false, at::Tensor()};
+      if (count > (R * R * 3) / 4) return {true, at::Tensor()};  // most pixels: no subset
+      return {true, at::nonzero(hit).view({count})};
+    };
+    auto subset = [](const at::Tensor& t, const at::Tensor& pix) { return pix.defined() ? t.index_select(1, pix) : t; };
+
     at::Tensor out = at::zeros({B, R * R}, o);
     std::vector<std::pair<int, int>> order;
     for (int dr = -span; dr <= span; ++dr)
       for (int dc = -span; dc <= span; ++dc) order.emplace_back(dr, dc);
     if (c.i("reverse_rendering_order") != 0) std::reverse(order.begin(), order.end());
     for (const auto& [dr, dc] : order) {
-      at::Tensor row = row0 + dr;
-      at::Tensor rowi = at::remainder(row, fny);
-      at::Tensor odd = at::remainder(row, 2.0);
-      at::Tensor rr = rnd_row.expand({B, ny}).gather(1, rowi.to(at::kLong).expand({B, R * R}));
-      at::Tensor shift = odd * offset + offr * rr;  // (B, RR)
-      at::Tensor xs = X - shift;
+      auto [any, pix] = reached(dr, dc);
+      if (!any) continue;
+      const std::int64_t P = pix.defined() ? pix.size(0) : R * R;
+      at::Tensor Xs = subset(X, pix), Ys = subset(Y, pix);
+      at::Tensor row = subset(row0, pix) + dr;
+      at::Tensor rowi = ops::wrap(row, fny);
+      at::Tensor odd = ops::wrap(row, 2.0);
+      at::Tensor rr = rnd_row.expand({B, ny}).gather(1, rowi.to(at::kLong).expand({B, P}));
+      at::Tensor shift = odd * offset + offr * rr;  // (B, P)
+      at::Tensor xs = Xs - shift;
       at::Tensor col = at::floor(xs) + dc;
-      at::Tensor coli = at::remainder(col, fnx);
-      at::Tensor idx = (rowi * fnx + coli).to(at::kLong).expand({B, R * R});
+      at::Tensor coli = ops::wrap(col, fnx);
+      at::Tensor idx = (rowi * fnx + coli).to(at::kLong).expand({B, P});
       auto pick = [&](const at::Tensor& tab) { return tab.expand({B, n}).gather(1, idx); };
       at::Tensor rs = pick(rnd_s);
       at::Tensor shrink = scale * (1.0 - srand * rs);
@@ -264,7 +308,7 @@ inline NodeType make_tile_generator() {
       at::Tensor hy = 0.5 * at::clamp(1.0 - gap_y - gap_yr * pick(rnd_gy), 0.0, 1e9) * (1.0 + mid_y * odd) * shrink;
       // Offsets from the pattern centre in UV, rotated into the pattern frame.
       at::Tensor dx = (xs - col - 0.5 - pr_x * pick(rnd_x)) / fnx;
-      at::Tensor dy = (Y - row - 0.5 - pr_y * pick(rnd_y)) / fny;
+      at::Tensor dy = (Ys - row - 0.5 - pr_y * pick(rnd_y)) / fny;
       at::Tensor hxu = at::clamp(hx / fnx, 1e-6, 1e9), hyu = at::clamp(hy / fny, 1e-6, 1e9);
       at::Tensor theta = rot + rot_r * pick(rnd_rot);
       auto shape_at = [&](const at::Tensor& th) {
@@ -279,8 +323,8 @@ inline NodeType make_tile_generator() {
         at::Tensor s;
         if (kind == 0) {
           if (c.has(0)) {
-            at::Tensor su = ((qx + 1.0) * 0.5).view({B, 1, R, R}), sv = ((qy + 1.0) * 0.5).view({B, 1, R, R});
-            s = ops::sample_wrap(c.in(0), su, sv).view({B, R * R}) * box;
+            at::Tensor su = ((qx + 1.0) * 0.5).view({B, 1, 1, P}), sv = ((qy + 1.0) * 0.5).view({B, 1, 1, P});
+            s = ops::sample_wrap(c.in(0), su, sv).view({B, P}) * box;
           } else {
             s = box;
           }
@@ -300,22 +344,31 @@ inline NodeType make_tile_generator() {
       at::Tensor lr = by_number ? pick(number) : by_scale ? 1.0 - rs : pick(rnd_l);
       lr = at::clamp((lr - 0.5) * (1.0 + 4.0 * lum_con) + 0.5, 0.0, 1.0);
       at::Tensor keep = 1.0 - ops::soft_pick(rmask, pick(rnd_mask));
-      at::Tensor colp = at::remainder(coli, 2.0), rowp = at::remainder(rowi, 2.0);
-      if (checker) keep = keep * (1.0 - at::remainder(colp + rowp, 2.0));
+      at::Tensor colp = ops::wrap(coli, 2.0), rowp = ops::wrap(rowi, 2.0);
+      if (checker) keep = keep * (1.0 - ops::wrap(colp + rowp, 2.0));
       if (hmask) keep = keep * (1.0 - rowp);
       if (vmask) keep = keep * (1.0 - colp);
       at::Tensor lum = (1.0 - lum_amt * lr) * opacity;
       at::Tensor val = shape * lum * keep;
+      at::Tensor prev = subset(out, pix), next;
       if (mode == 0) {
-        out = out + val;
+        next = prev + val;
       } else if (mode == 3) {
-        out = out + (2.0 * lum - 1.0) * shape * keep;  // bright tiles add, dark ones subtract
+        next = prev + (2.0 * lum - 1.0) * shape * keep;  // bright tiles add, dark ones subtract
       } else if (mode == 2) {
         at::Tensor a = cover * keep;
-        out = out * (1.0 - a) + shape * lum * a;
+        next = prev * (1.0 - a) + shape * lum * a;
       } else {
-        out = at::maximum(out, val);
+        next = at::maximum(prev, val);
       }
+      if (!pix.defined()) {
+        out = next.expand({B, R * R});
+        continue;
+      }
+      // Back into the image: one-dimensional index_copy (its backward is a plain gather).
+      at::Tensor flat = (pix.view({1, P}) + at::arange(B, pix.options()).view({B, 1}) * (R * R)).view({B * P});
+      out = out.expand({B, R * R}).reshape({B * R * R}).index_copy(0, flat, next.expand({B, P}).reshape({B * P}))
+                .view({B, R * R});
     }
     at::Tensor img = at::clamp(out, 0.0, 1.0).view({B, 1, R, R});
     if (vertical) img = img.transpose(2, 3).contiguous();

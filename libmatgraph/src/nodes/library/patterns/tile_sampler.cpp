@@ -69,7 +69,7 @@ NodeType make_tile_sampler() {
     for (int dj = -reach; dj <= reach; ++dj)
       for (int di = -reach; di <= reach; ++di) {
         at::Tensor ni = ci + di, nj = cj + dj;
-        at::Tensor idx = (at::remainder(nj, fy) * fx + at::remainder(ni, fx)).to(at::kLong).reshape({-1});
+        at::Tensor idx = (ops::wrap(nj, fy) * fx + ops::wrap(ni, fx)).to(at::kLong).reshape({-1});
         auto pick = [&](const at::Tensor& r) { return r.index_select(0, idx).view({1, 1, c.res, c.res}); };
         at::Tensor px = ni + 0.5 + prnd * pick(r1), py = nj + 0.5 + prnd * pick(r2);
         at::Tensor s = at::clamp(sc * (1.0 - srnd * pick(r3)), 1e-4, 1e9);

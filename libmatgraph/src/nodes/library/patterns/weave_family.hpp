@@ -34,7 +34,7 @@ inline Weave weave(const at::Tensor& u, const at::Tensor& v, double tx, double t
   };
   at::Tensor ch = cross(fb, gap_y), cv = cross(fa, gap_x);  // horizontal threads vary across v
   // Which thread lies on top in each cell: plain weave for period 2, twill for period 4.
-  at::Tensor k = at::remainder(i + j, static_cast<double>(period));
+  at::Tensor k = ops::wrap(i + j, static_cast<double>(period));
   at::Tensor top_h = (k < period / 2.0).to(u.scalar_type());
   // Threads dip where they pass under the crossing one.
   at::Tensor bh = 0.7 + 0.3 * at::sin(M_PI * fa);

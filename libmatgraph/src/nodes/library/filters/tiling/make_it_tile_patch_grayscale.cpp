@@ -10,7 +10,7 @@ namespace matgraph::nodes::make_it_tile_patch_grayscale {
 using namespace nodes::tile_common;
 
 // Wrapped (minimal image) difference a - b on the unit torus, in [-0.5, 0.5).
-at::Tensor wrap_diff(const at::Tensor& a, const at::Tensor& b) { return at::remainder(a - b + 0.5, 1.0) - 0.5; }
+at::Tensor wrap_diff(const at::Tensor& a, const at::Tensor& b) { return ops::wrap(a - b + 0.5, 1.0) - 0.5; }
 
 NodeType make_patch() {
   NodeType t;
