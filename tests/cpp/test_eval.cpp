@@ -1,6 +1,7 @@
 #include <fmt/format.h>
 #include <catch2/catch.hpp>
 
+#include <functional>
 #include <set>
 #include <string>
 
@@ -281,4 +282,78 @@ TEST_CASE("every node gives finite maps of the right shape at the ends of its pa
       }
     }
   }
+}
+
+TEST_CASE("an evaluator reuses the outputs of nodes whose parameters and inputs did not change", "[eval][reuse]") {
+  // A registry of counted copies: noise -> levels -> output.
+  std::map<std::string, int> runs;
+  Registry reg;
+  for (const char* name : {"clouds_1", "levels", "output_basecolor"}) {
+    NodeType t = Registry::global().at(name);
+    Kernel inner = t.kernel;
+    t.kernel = [&runs, inner, name](NodeContext& c) {
+      ++runs[name];
+      inner(c);
+    };
+    reg.add(std::move(t));
+  }
+  Graph g;
+  g.add_node("n", "clouds_1");
+  g.add_node("l", "levels");
+  g.add_node("o", "output_basecolor");
+  g.connect("n", "output", "l", "input1");
+  g.connect("l", "output", "o", "input");
+  Evaluator ev(g, reg);
+  EvalOptions o;
+  o.resolution = 32;
+  const at::Tensor first = ev.evaluate(o).get("basecolor");
+  const at::Tensor again = ev.evaluate(o).get("basecolor");
+  CHECK(at::equal(first, again));
+  CHECK(runs["clouds_1"] == 1);
+  CHECK(runs["output_basecolor"] == 1);
+
+  // Optimising levels: the noise runs once more (its output was not kept while everything after it
+  // was constant too), then stays; levels runs every time and the gradient reaches it.
+  ParameterSet p;
+  p.values[ParameterSet::key("l", "levelinhigh")] = at::full({1, 4}, 0.7, at::kFloat).requires_grad_(true);
+  at::Tensor leaf = p.values.begin()->second;
+  for (int step = 0; step < 3; ++step) {
+    ev.evaluate(o, p).get("basecolor").sum().backward();
+    CHECK(leaf.grad().abs().sum().item<double>() > 0);
+    leaf.mutable_grad().zero_();
+  }
+  CHECK(runs["clouds_1"] == 2);
+  CHECK(runs["levels"] == 4);
+
+  // A changed value, resolution or seed runs the node again, and the result is a fresh evaluator's.
+  auto noise_runs = [&](const std::function<void()>& f) {
+    const int before = runs["clouds_1"];
+    f();
+    return runs["clouds_1"] - before;
+  };
+  ParameterSet q;
+  q.values[ParameterSet::key("n", "scale")] = at::full({1, 1}, 7, at::kLong);
+  at::Tensor changed;
+  CHECK(noise_runs([&] { changed = ev.evaluate(o, q).get("basecolor"); }) == 1);
+  CHECK(at::equal(changed, Evaluator(g, reg).evaluate(o, q).get("basecolor")));
+  CHECK(!at::equal(changed, first));
+  at::Tensor back;
+  CHECK(noise_runs([&] { back = ev.evaluate(o).get("basecolor"); }) == 1);  // the graph's own value
+  CHECK(at::equal(back, first));
+  o.seed = 5;
+  CHECK(noise_runs([&] { ev.evaluate(o); }) == 1);
+  o.resolution = 16;
+  CHECK(noise_runs([&] { ev.evaluate(o); }) == 1);
+  CHECK(noise_runs([&] { ev.evaluate(o); }) == 0);
+  // Turned off: every node runs.
+  o.reuse_unchanged = false;
+  CHECK(noise_runs([&] {
+          ev.evaluate(o);
+          ev.evaluate(o);
+        }) == 2);
+  // evaluate_all returns every node's outputs, reused or not.
+  o.reuse_unchanged = true;
+  auto all = ev.evaluate_all(o);
+  CHECK(all.count("n:output") == 1);
+  CHECK(all.count("l:output") == 1);
 }

@@ -69,6 +69,11 @@ struct EvalOptions {
   /// When set, receives the wall time of every node's forward computation in seconds, keyed by
   /// node id (added to what is there, so repeated evaluations accumulate). For profiling.
   std::map<std::string, double>* timings = nullptr;
+  /// An Evaluator keeps the outputs of its constant nodes (no parameter value that requires a
+  /// gradient, every input constant) and reuses them while their parameters, the resolution,
+  /// precision, batch size and seed stay the same: an optimisation over some parameters re-runs
+  /// only what depends on them. Off: every node runs (and nothing is kept). Never with `timings`.
+  bool reuse_unchanged = true;
 };
 
 /// A compiled graph: validated once, then evaluated any number of times.

@@ -1,10 +1,11 @@
 // The evaluator: validates and plans a graph once, then runs node kernels in topological order.
 #include <ATen/ATen.h>
+#include <ATen/record_function.h>
 #include <fmt/format.h>
 
 #include <chrono>
-
 #include <cmath>
+#include <mutex>
 
 #include "eval/internal.hpp"
 #include "matgraph/eval.hpp"
@@ -25,7 +26,35 @@ struct PlannedNode {
   std::vector<ChannelKind> out_kinds;
   /// Graph values of every parameter, as (1, n) tensors (continuous: double; discrete: int64).
   std::vector<std::pair<const ParamDef*, at::Tensor>> params;
+  std::vector<int> consumers;  ///< node indices reading an output of this node
 };
+
+using NodeParams = std::map<std::string, at::Tensor>;  // name -> (B, n) values as the kernel reads them
+
+// The outputs of the last evaluation's constant nodes (no parameter needing a gradient, every input
+// constant): reused while their parameters and the evaluation settings stay the same.
+struct ReuseCache {
+  struct Entry {
+    NodeParams params;
+    std::vector<at::Tensor> outputs;  ///< empty when not kept (no consumer outside the constant part)
+  };
+  std::mutex mutex;
+  int resolution = 0;
+  at::ScalarType dtype = at::kFloat;
+  std::int64_t batch = 0, seed = 0;
+  std::map<int, Entry> entries;  // by node index
+};
+
+bool same_values(const NodeParams& a, const NodeParams& b) {
+  if (a.size() != b.size()) return false;
+  for (auto ia = a.begin(), ib = b.begin(); ia != a.end(); ++ia, ++ib) {
+    if (ia->first != ib->first) return false;
+    const at::Tensor &x = ia->second, &y = ib->second;
+    if (x.unsafeGetTensorImpl() == y.unsafeGetTensorImpl() && x._version() == y._version()) continue;
+    if (x.sizes() != y.sizes() || x.scalar_type() != y.scalar_type() || !at::equal(x, y)) return false;
+  }
+  return true;
+}
 
 bool power_of_two(int r) { return r > 0 && (r & (r - 1)) == 0; }
 
@@ -37,15 +66,22 @@ struct Evaluator::Impl {
   Graph graph;
   const Registry* reg = nullptr;
   std::vector<PlannedNode> plan;                                       // in evaluation order
+  std::vector<int> position;                                           // node index -> place in plan
   std::map<std::string, std::pair<int, const ParamDef*>> param_index;  // key -> (node index, def)
+
+  mutable ReuseCache cache;
 
   struct Run {
     std::vector<std::vector<at::Tensor>> outputs;  // by node index
     Maps maps;
   };
 
-  Run run(const EvalOptions& opts, const ParameterSet& overrides) const;
-  void run_node(const PlannedNode& pn, NodeContext& ctx, const std::map<std::string, at::Tensor>& params) const;
+  /// keep_all: every node's outputs stay in Run::outputs (otherwise each is released after its last
+  /// consumer, and nodes no map depends on are not run).
+  Run run(const EvalOptions& opts, const ParameterSet& overrides, bool keep_all) const;
+  NodeParams node_params(const PlannedNode& pn, const ParameterSet& overrides, std::int64_t B,
+                         at::ScalarType dtype) const;
+  void run_node(const PlannedNode& pn, NodeContext& ctx, const NodeParams& params) const;
 };
 
 Evaluator::Evaluator(Graph g, const Registry& reg) : impl_(std::make_unique<Impl>()) {
@@ -79,6 +115,12 @@ Evaluator::Evaluator(Graph g, const Registry& reg) : impl_(std::make_unique<Impl
     }
     impl_->plan.push_back(std::move(pn));
   }
+  auto& position = impl_->position;
+  position.assign(G.nodes().size(), 0);
+  for (std::size_t k = 0; k < impl_->plan.size(); ++k) position[impl_->plan[k].index] = static_cast<int>(k);
+  for (const auto& pn : impl_->plan)
+    for (const auto& in : pn.inputs)
+      if (in.node >= 0) impl_->plan[position[in.node]].consumers.push_back(pn.index);
 }
 
 Evaluator::~Evaluator() = default;
@@ -88,12 +130,12 @@ Evaluator& Evaluator::operator=(Evaluator&&) noexcept = default;
 const Graph& Evaluator::graph() const { return impl_->graph; }
 
 Maps Evaluator::evaluate(const EvalOptions& opts, const ParameterSet& overrides) const {
-  return impl_->run(opts, overrides).maps;
+  return impl_->run(opts, overrides, false).maps;
 }
 
 std::map<std::string, at::Tensor> Evaluator::evaluate_all(const EvalOptions& opts,
                                                           const ParameterSet& overrides) const {
-  auto r = impl_->run(opts, overrides);
+  auto r = impl_->run(opts, overrides, true);
   std::map<std::string, at::Tensor> out;
   for (const auto& pn : impl_->plan) {
     const Node& node = impl_->graph.nodes()[pn.index];
@@ -107,7 +149,28 @@ std::map<std::string, at::Tensor> Evaluator::evaluate_all(const EvalOptions& opt
   return out;
 }
 
-Evaluator::Impl::Run Evaluator::Impl::run(const EvalOptions& opts, const ParameterSet& overrides) const {
+NodeParams Evaluator::Impl::node_params(const PlannedNode& pn, const ParameterSet& overrides, std::int64_t B,
+                                        at::ScalarType dtype) const {
+  const Node& node = graph.nodes()[pn.index];
+  NodeParams params;
+  for (const auto& [def, graph_value] : pn.params) {
+    auto it = overrides.values.find(ParameterSet::key(node.id, def->name));
+    at::Tensor v = it != overrides.values.end() ? it->second : graph_value;
+    if (v.dim() == 1) v = v.unsqueeze(0);
+    if (v.size(1) != graph_value.size(1))
+      throw EvalError(fmt::format("parameter '{}/{}' has {} values per batch item, the graph has {}", node.id,
+                                  def->name, v.size(1), graph_value.size(1)));
+    v = def->continuous() ? v.to(dtype) : v.to(at::kLong);
+    params[def->name] = v.size(0) == B ? v : v.expand({B, v.size(1)});
+  }
+  return params;
+}
+
+// Evaluation in three passes over the plan: which nodes are constant (no parameter needing a
+// gradient, every input constant) and unchanged since the last evaluation (then their kept outputs
+// are reused), which must run (those the maps, or evaluate_all, need and cannot reuse), then the
+// run itself, each output released after its last consumer unless kept.
+Evaluator::Impl::Run Evaluator::Impl::run(const EvalOptions& opts, const ParameterSet& overrides, bool keep_all) const {
   ensure_runtime();
   if (!power_of_two(opts.resolution) || opts.resolution < 16 || opts.resolution > 4096)
     throw EvalError(fmt::format("resolution {} is not a power of two from 16 to 4096", opts.resolution));
@@ -116,48 +179,108 @@ Evaluator::Impl::Run Evaluator::Impl::run(const EvalOptions& opts, const Paramet
   const std::int64_t B = overrides.batch();
   const at::ScalarType dtype = opts.precision == Precision::Float64 ? at::kDouble : at::kFloat;
   const std::int64_t seed_offset = opts.seed ? *opts.seed : graph.seed;
+  const std::size_t N = graph.nodes().size();
+
+  std::vector<NodeParams> params(N);
+  std::vector<char> constant(N, 0), same(N, 0), runs(N, 0), needed(N, 0);
+  std::unique_lock<std::mutex> lock(cache.mutex, std::try_to_lock);  // busy (another thread): no reuse
+  const bool reuse = opts.reuse_unchanged && lock.owns_lock() && !opts.timings;
+  if (reuse &&
+      (cache.resolution != opts.resolution || cache.dtype != dtype || cache.batch != B || cache.seed != seed_offset)) {
+    cache.entries.clear();
+    cache.resolution = opts.resolution;
+    cache.dtype = dtype;
+    cache.batch = B;
+    cache.seed = seed_offset;
+  }
+  for (const PlannedNode& pn : plan) {
+    const int n = pn.index;
+    params[n] = node_params(pn, overrides, B, dtype);
+    if (!reuse) continue;
+    bool c = true, s = true;
+    for (const auto& [name, v] : params[n]) c = c && !v.requires_grad();
+    for (const auto& in : pn.inputs)
+      if (in.node >= 0) {
+        c = c && constant[in.node];
+        s = s && same[in.node];
+      }
+    constant[n] = c;
+    auto it = cache.entries.find(n);
+    same[n] = c && s && it != cache.entries.end() && same_values(it->second.params, params[n]);
+  }
+  for (auto k = plan.size(); k-- > 0;) {
+    const PlannedNode& pn = plan[k];
+    const int n = pn.index;
+    bool need = keep_all || !pn.type->output_usage.empty();
+    for (int m : pn.consumers) need = need || runs[m];
+    needed[n] = need;
+    const bool kept = same[n] && !cache.entries.at(n).outputs.empty();
+    runs[n] = need && !kept;
+  }
 
   Run r;
-  r.outputs.resize(graph.nodes().size());
+  r.outputs.resize(N);
+  std::vector<int> pending(N, 0);  // consumers still to run, per node
+  for (const PlannedNode& pn : plan)
+    for (int m : pn.consumers) pending[pn.index] += runs[m];
+  auto release = [&](int n) {
+    if (!keep_all && plan[position[n]].type->output_usage.empty()) r.outputs[n].clear();
+  };
   for (const PlannedNode& pn : plan) {
-    const Node& node = graph.nodes()[pn.index];
-    NodeContext ctx;
-    ctx.type = pn.type;
-    ctx.node_id = node.id;
-    ctx.batch = B;
-    ctx.res = opts.resolution;
-    ctx.dtype = dtype;
-    ctx.seed_offset = seed_offset;
-    ctx.output_kinds = pn.out_kinds;
-    for (const auto& in : pn.inputs) {
-      if (in.node < 0) {
-        ctx.inputs.emplace_back();
-        continue;
-      }
-      at::Tensor t = r.outputs[in.node].at(in.slot);
-      if (in.promote) t = promote_to_color(t);
-      ctx.inputs.push_back(t);
+    const int n = pn.index;
+    const Node& node = graph.nodes()[n];
+    if (!needed[n]) {
+      // Not run: its kept outputs stay valid only if nothing it depends on changed.
+      if (reuse && !same[n]) cache.entries.erase(n);
+      continue;
     }
-    std::map<std::string, at::Tensor> params;
-    for (const auto& [def, graph_value] : pn.params) {
-      auto it = overrides.values.find(ParameterSet::key(node.id, def->name));
-      at::Tensor v = it != overrides.values.end() ? it->second : graph_value;
-      if (v.dim() == 1) v = v.unsqueeze(0);
-      if (v.size(1) != graph_value.size(1))
-        throw EvalError(fmt::format("parameter '{}/{}' has {} values per batch item, the graph has {}", node.id,
-                                    def->name, v.size(1), graph_value.size(1)));
-      v = def->continuous() ? v.to(dtype) : v.to(at::kLong);
-      params[def->name] = v.size(0) == B ? v : v.expand({B, v.size(1)});
-    }
-    if (opts.timings) {
-      const auto t0 = std::chrono::steady_clock::now();
-      run_node(pn, ctx, params);
-      (*opts.timings)[node.id] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!runs[n]) {
+      r.outputs[n] = cache.entries.at(n).outputs;
     } else {
-      run_node(pn, ctx, params);
+      NodeContext ctx;
+      ctx.type = pn.type;
+      ctx.node_id = node.id;
+      ctx.batch = B;
+      ctx.res = opts.resolution;
+      ctx.dtype = dtype;
+      ctx.seed_offset = seed_offset;
+      ctx.output_kinds = pn.out_kinds;
+      for (const auto& in : pn.inputs) {
+        if (in.node < 0) {
+          ctx.inputs.emplace_back();
+          continue;
+        }
+        at::Tensor t = r.outputs[in.node].at(in.slot);
+        if (in.promote) t = promote_to_color(t);
+        ctx.inputs.push_back(t);
+      }
+      {
+        RECORD_FUNCTION(pn.type->name, std::vector<c10::IValue>());
+        if (opts.timings) {
+          const auto t0 = std::chrono::steady_clock::now();
+          run_node(pn, ctx, params[n]);
+          (*opts.timings)[node.id] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        } else {
+          run_node(pn, ctx, params[n]);
+        }
+      }
+      ctx.inputs.clear();
+      r.outputs[n] = std::move(ctx.outputs);
+      for (const auto& in : pn.inputs)
+        if (in.node >= 0 && --pending[in.node] == 0) release(in.node);
     }
-    r.outputs[pn.index] = std::move(ctx.outputs);
-    if (!pn.type->output_usage.empty()) r.maps.set(pn.type->output_usage, r.outputs[pn.index].at(0));
+    if (!pn.type->output_usage.empty()) r.maps.set(pn.type->output_usage, r.outputs[n].at(0));
+    if (reuse && constant[n]) {
+      // Keep the outputs of constant nodes that something outside the constant part reads (or that
+      // are maps); for the others only their parameters, to know they did not change.
+      bool frontier = !pn.type->output_usage.empty();
+      for (int m : pn.consumers) frontier = frontier || !constant[m];
+      ReuseCache::Entry& e = cache.entries[n];
+      e.params = std::move(params[n]);
+      e.outputs = frontier ? r.outputs[n] : std::vector<at::Tensor>{};
+    } else if (reuse) {
+      cache.entries.erase(n);
+    }
   }
   return r;
 }
@@ -226,8 +349,7 @@ static std::vector<std::vector<std::int64_t>> discrete_groups(const DiscreteValu
 // Runs one node. Kernels see discrete parameters as plain numbers, so where they differ across the
 // batch the batch is split into groups of equal discrete values, each run separately, and the
 // results put back in batch order (index_select keeps autograd intact).
-void Evaluator::Impl::run_node(const PlannedNode& pn, NodeContext& ctx,
-                               const std::map<std::string, at::Tensor>& params) const {
+void Evaluator::Impl::run_node(const PlannedNode& pn, NodeContext& ctx, const NodeParams& params) const {
   const std::int64_t B = ctx.batch;
   DiscreteValues discrete;
   for (const auto& [def, unused] : pn.params) {

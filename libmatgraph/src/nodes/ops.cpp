@@ -17,28 +17,43 @@ std::pair<at::Tensor, at::Tensor> uv_grid(std::int64_t res, const at::TensorOpti
 }
 
 at::Tensor sample_wrap(const at::Tensor& img, const at::Tensor& u, const at::Tensor& v, bool bilinear) {
+  if (bilinear) return WrapSampler(u, v, img.size(2), img.size(3)).apply(img);
   const std::int64_t C = img.size(1), H = img.size(2), W = img.size(3);
   const std::int64_t B = std::max(img.size(0), u.size(0));
   const std::int64_t Ho = u.size(2), Wo = u.size(3);
-  at::Tensor flat = img.expand({B, C, H, W}).reshape({B, C, H * W});
-  auto gather = [&](const at::Tensor& iy, const at::Tensor& ix) {
-    at::Tensor idx = (iy * W + ix).reshape({-1, 1, Ho * Wo}).expand({B, C, Ho * Wo});
-    return flat.gather(2, idx).view({B, C, Ho, Wo});
-  };
-  at::Tensor x = u * static_cast<double>(W) - 0.5;
-  at::Tensor y = v * static_cast<double>(H) - 0.5;
-  if (!bilinear) {
-    at::Tensor ix = wrap(at::round(x), W).to(at::kLong);
-    at::Tensor iy = wrap(at::round(y), H).to(at::kLong);
-    return gather(iy, ix);
-  }
+  at::Tensor ix = wrap(at::round(u * static_cast<double>(W) - 0.5), W).to(at::kLong);
+  at::Tensor iy = wrap(at::round(v * static_cast<double>(H) - 0.5), H).to(at::kLong);
+  at::Tensor idx = (iy * W + ix).reshape({-1, 1, Ho * Wo}).expand({B, C, Ho * Wo});
+  return img.expand({B, C, H, W}).reshape({B, C, H * W}).gather(2, idx).view({B, C, Ho, Wo});
+}
+
+WrapSampler::WrapSampler(const at::Tensor& u, const at::Tensor& v, std::int64_t height, std::int64_t width)
+    : H_(height), W_(width), Bp_(u.size(0)), Ho_(u.size(2)), Wo_(u.size(3)) {
+  const double H = static_cast<double>(H_), W = static_cast<double>(W_);
+  at::Tensor x = u * W - 0.5;
+  at::Tensor y = v * H - 0.5;
   at::Tensor x0 = at::floor(x.detach()), y0 = at::floor(y.detach());
-  at::Tensor fx = x - x0, fy = y - y0;
+  fx_ = x - x0;
+  fy_ = y - y0;
   at::Tensor ix0 = wrap(x0, W).to(at::kLong), iy0 = wrap(y0, H).to(at::kLong);
   at::Tensor ix1 = wrap(x0 + 1.0, W).to(at::kLong), iy1 = wrap(y0 + 1.0, H).to(at::kLong);
-  at::Tensor top = mix(gather(iy0, ix0), gather(iy0, ix1), fx);
-  at::Tensor bottom = mix(gather(iy1, ix0), gather(iy1, ix1), fx);
-  return mix(top, bottom, fy);
+  auto flat = [&](const at::Tensor& iy, const at::Tensor& ix) { return (iy * W_ + ix).reshape({-1, 1, Ho_ * Wo_}); };
+  i00_ = flat(iy0, ix0);
+  i01_ = flat(iy0, ix1);
+  i10_ = flat(iy1, ix0);
+  i11_ = flat(iy1, ix1);
+}
+
+at::Tensor WrapSampler::apply(const at::Tensor& img) const {
+  const std::int64_t C = img.size(1);
+  const std::int64_t B = std::max(img.size(0), Bp_);
+  at::Tensor flat = img.expand({B, C, H_, W_}).reshape({B, C, H_ * W_});
+  auto gather = [&](const at::Tensor& idx) {
+    return flat.gather(2, idx.expand({B, C, Ho_ * Wo_})).view({B, C, Ho_, Wo_});
+  };
+  at::Tensor top = mix(gather(i00_), gather(i01_), fx_);
+  at::Tensor bottom = mix(gather(i10_), gather(i11_), fx_);
+  return mix(top, bottom, fy_);
 }
 
 at::Tensor pick(const at::Tensor& table, const at::Tensor& idx) {

@@ -20,6 +20,23 @@ std::pair<at::Tensor, at::Tensor> uv_grid(std::int64_t res, const at::TensorOpti
 /// bilinear (or nearest) with wrap-around. Differentiable in img, u and v.
 at::Tensor sample_wrap(const at::Tensor& img, const at::Tensor& u, const at::Tensor& v, bool bilinear = true);
 
+/// The bilinear, wrapping reads of sample_wrap at fixed positions, planned once and applied to any
+/// number of images of one size (a slope blur samples its own result Samples times at the same
+/// positions): apply(img) equals sample_wrap(img, u, v) bit for bit, without recomputing the
+/// indices and weights. Differentiable in img and in u, v (through the weights).
+class WrapSampler {
+ public:
+  /// Positions u, v (B' x 1 x H' x W') into images of H x W pixels.
+  WrapSampler(const at::Tensor& u, const at::Tensor& v, std::int64_t height, std::int64_t width);
+  /// img (B x C x H x W; B = B', or either is 1) read at the planned positions: max(B, B') x C x H' x W'.
+  at::Tensor apply(const at::Tensor& img) const;
+
+ private:
+  std::int64_t H_, W_, Bp_, Ho_, Wo_;
+  at::Tensor i00_, i01_, i10_, i11_;  ///< flat indices (B' x 1 x H'W')
+  at::Tensor fx_, fy_;                ///< bilinear weights (B' x 1 x H' x W')
+};
+
 /// The mip level Substance samples from for the sampling matrix m = matrix22 (Transformation 2D's
 /// storage, column by column) and offset (as DiffMat measured it): the number of i = 0..11 with
 /// r >= 2^(i + 1/2), r the larger row norm; one less for an exact repeat (+-2^k times the identity or

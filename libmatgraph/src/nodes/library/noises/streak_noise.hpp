@@ -59,10 +59,10 @@ inline at::Tensor grid_streaks(std::int64_t R, std::int64_t B, std::int64_t nx, 
   at::Tensor tx = ops::fade(x - x0), ty = y - y0;
   at::Tensor wy = ops::mix(at::clamp((ty - 0.5) * 8.0 + 0.5, 0.0, 1.0), ops::fade(ty), smooth);  // (B, RR)
   auto at_cell = [&](const at::Tensor& cx, const at::Tensor& cy) {
-    at::Tensor idx = (ops::wrap(cy, static_cast<double>(ny)) * static_cast<double>(nx) +
-                      ops::wrap(cx, static_cast<double>(nx)))
-                         .to(at::kLong)
-                         .reshape({R * R});
+    at::Tensor idx =
+        (ops::wrap(cy, static_cast<double>(ny)) * static_cast<double>(nx) + ops::wrap(cx, static_cast<double>(nx)))
+            .to(at::kLong)
+            .reshape({R * R});
     return ops::pick(vals, idx);
   };
   at::Tensor top = ops::mix(at_cell(x0, y0), at_cell(x0 + 1, y0), tx);

@@ -273,7 +273,7 @@ inline NodeType make_tile_generator() {
       at::Tensor grow = radial_edge ? 1.0 + 0.5 * px / at::minimum(hxu, hyu) : at::ones_like(hxu);
       const double margin = 1.01 * px;
       at::Tensor hit = turned ? at::sqrt(cdx * cdx + cdy * cdy) <= at::sqrt(hxu * hxu + hyu * hyu) * grow + margin
-                               : (at::abs(cdx) <= hxu * grow + margin) & (at::abs(cdy) <= hyu * grow + margin);
+                              : (at::abs(cdx) <= hxu * grow + margin) & (at::abs(cdy) <= hyu * grow + margin);
       hit = hit.any(0);
       const std::int64_t count = hit.sum().item<std::int64_t>();
       if (count == 0) return {false, at::Tensor()};
@@ -367,7 +367,9 @@ inline NodeType make_tile_generator() {
       }
       // Back into the image: one-dimensional index_copy (its backward is a plain gather).
       at::Tensor flat = (pix.view({1, P}) + at::arange(B, pix.options()).view({B, 1}) * (R * R)).view({B * P});
-      out = out.expand({B, R * R}).reshape({B * R * R}).index_copy(0, flat, next.expand({B, P}).reshape({B * P}))
+      out = out.expand({B, R * R})
+                .reshape({B * R * R})
+                .index_copy(0, flat, next.expand({B, P}).reshape({B * P}))
                 .view({B, R * R});
     }
     at::Tensor img = at::clamp(out, 0.0, 1.0).view({B, 1, R, R});

@@ -35,9 +35,10 @@ NodeType make_slope_blur(const std::string& name, bool color) {
     auto [u, v] = ops::uv_grid(c.res, c.options());
     su = u + su;
     sv = v + sv;
+    const ops::WrapSampler along_slope(su, sv, c.res, c.res);  // the same reads at every step
     at::Tensor w = src, acc;
     for (std::int64_t i = 1; i <= N; ++i) {
-      w = ops::sample_wrap(w, su, sv);
+      w = along_slope.apply(w);
       if (!acc.defined()) {
         acc = w;
       } else if (mode == 5 || mode == 6) {
