@@ -357,3 +357,48 @@ TEST_CASE("an evaluator reuses the outputs of nodes whose parameters and inputs 
   CHECK(all.count("n:output") == 1);
   CHECK(all.count("l:output") == 1);
 }
+
+TEST_CASE("independent branches evaluated side by side give the results of one node at a time", "[eval][threads]") {
+  ScopedNumThreads two(2);
+  for (const char* name : {"bricks", "marble", "rusted_metal"}) {
+    INFO(name);
+    Graph g = mgtest::example(name);
+    Evaluator ev(g);
+    EvalOptions seq = at_res(64), par = at_res(64);
+    seq.node_threads = 1;
+    par.node_threads = 3;
+    seq.reuse_unchanged = par.reuse_unchanged = false;
+    ParameterSet p = parameters_of(g, /*continuous_only=*/true, /*requires_grad=*/true);
+    Maps a = ev.evaluate(seq, p);
+    Maps b = ev.evaluate(par, p);
+    for (const auto& usage : {"basecolor", "normal", "roughness"}) {
+      REQUIRE(a.get(usage).defined());
+      CHECK((a.get(usage) - b.get(usage)).abs().max().item<double>() < 1e-6);
+    }
+    // Gradients flow through nodes computed on the workers.
+    b.get("basecolor").sum().backward();
+    int reached = 0;
+    for (const auto& [k, v] : p.values)
+      reached += v.requires_grad() && v.grad().defined() && v.grad().abs().sum().item<double>() > 0;
+    CHECK(reached > 0);
+  }
+  // A kernel failing on a worker is reported as on the calling thread, and nothing hangs.
+  Registry reg;
+  reg.add(Registry::global().at("clouds_1"));
+  reg.add(Registry::global().at("blend"));
+  reg.add(Registry::global().at("output_basecolor"));
+  NodeType broken = Registry::global().at("clouds_2");
+  broken.kernel = [](NodeContext&) { throw std::runtime_error("kernel failed"); };
+  reg.add(std::move(broken));
+  Graph g;
+  g.add_node("a", "clouds_1");
+  g.add_node("b", "clouds_2");
+  g.add_node("m", "blend");
+  g.add_node("o", "output_basecolor");
+  g.connect("a", "output", "m", "source");
+  g.connect("b", "output", "m", "destination");
+  g.connect("m", "output", "o", "input");
+  EvalOptions o = at_res(32);
+  o.node_threads = 2;
+  CHECK_THROWS_WITH(Evaluator(g, reg).evaluate(o), Catch::Contains("node 'b'") && Catch::Contains("kernel failed"));
+}

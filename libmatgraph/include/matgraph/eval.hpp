@@ -74,6 +74,10 @@ struct EvalOptions {
   /// precision, batch size and seed stay the same: an optimisation over some parameters re-runs
   /// only what depends on them. Off: every node runs (and nothing is kept). Never with `timings`.
   bool reuse_unchanged = true;
+  /// Nodes evaluated side by side (independent branches of the graph), each with one intra-op
+  /// thread: 0 picks (the library's thread count up to 512 px, one above, where ATen's
+  /// per-operation threads pay more); 1 runs one node at a time. Results do not depend on it.
+  int node_threads = 0;
 };
 
 /// A compiled graph: validated once, then evaluated any number of times.

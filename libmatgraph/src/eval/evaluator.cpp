@@ -1,11 +1,17 @@
 // The evaluator: validates and plans a graph once, then runs node kernels in topological order.
 #include <ATen/ATen.h>
+#include <ATen/Parallel.h>
+#include <ATen/ThreadLocalState.h>
 #include <ATen/record_function.h>
 #include <fmt/format.h>
 
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <functional>
 #include <mutex>
+#include <queue>
+#include <thread>
 
 #include "eval/internal.hpp"
 #include "matgraph/eval.hpp"
@@ -57,6 +63,16 @@ bool same_values(const NodeParams& a, const NodeParams& b) {
 }
 
 bool power_of_two(int r) { return r > 0 && (r & (r - 1)) == 0; }
+
+// How many nodes run side by side: EvalOptions::node_threads, or by default the library's thread
+// count up to 512 px (above, one node at a time with ATen's intra-op threads pays more); never with
+// timings (they time one node at a time), never more than the nodes to run.
+int node_workers(const EvalOptions& opts, std::size_t to_run) {
+  if (opts.timings || to_run < 2) return 1;
+  int n = opts.node_threads;
+  if (n <= 0) n = opts.resolution <= 512 ? at::get_num_threads() : 1;
+  return static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(std::max(n, 1)), to_run));
+}
 
 at::Tensor promote_to_color(const at::Tensor& g) { return at::cat({g, g, g, at::ones_like(g)}, 1); }
 
@@ -220,55 +236,64 @@ Evaluator::Impl::Run Evaluator::Impl::run(const EvalOptions& opts, const Paramet
 
   Run r;
   r.outputs.resize(N);
-  std::vector<int> pending(N, 0);  // consumers still to run, per node
+  std::vector<int> pending(N, 0);  // consumers still to run, per node (one per edge)
   for (const PlannedNode& pn : plan)
     for (int m : pn.consumers) pending[pn.index] += runs[m];
-  auto release = [&](int n) {
-    if (!keep_all && plan[position[n]].type->output_usage.empty()) r.outputs[n].clear();
-  };
+  std::size_t to_run = 0;
+  // Nodes that do not run: reused outputs, or dropped entries.
   for (const PlannedNode& pn : plan) {
     const int n = pn.index;
-    const Node& node = graph.nodes()[n];
-    if (!needed[n]) {
-      // Not run: its kept outputs stay valid only if nothing it depends on changed.
-      if (reuse && !same[n]) cache.entries.erase(n);
-      continue;
-    }
-    if (!runs[n]) {
-      r.outputs[n] = cache.entries.at(n).outputs;
+    if (runs[n]) {
+      ++to_run;
+    } else if (!needed[n]) {
+      if (reuse && !same[n]) cache.entries.erase(n);  // kept outputs stay valid only while nothing changed
     } else {
-      NodeContext ctx;
-      ctx.type = pn.type;
-      ctx.node_id = node.id;
-      ctx.batch = B;
-      ctx.res = opts.resolution;
-      ctx.dtype = dtype;
-      ctx.seed_offset = seed_offset;
-      ctx.output_kinds = pn.out_kinds;
-      for (const auto& in : pn.inputs) {
-        if (in.node < 0) {
-          ctx.inputs.emplace_back();
-          continue;
-        }
-        at::Tensor t = r.outputs[in.node].at(in.slot);
-        if (in.promote) t = promote_to_color(t);
-        ctx.inputs.push_back(t);
-      }
-      {
-        RECORD_FUNCTION(pn.type->name, std::vector<c10::IValue>());
-        if (opts.timings) {
-          const auto t0 = std::chrono::steady_clock::now();
-          run_node(pn, ctx, params[n]);
-          (*opts.timings)[node.id] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        } else {
-          run_node(pn, ctx, params[n]);
-        }
-      }
-      ctx.inputs.clear();
-      r.outputs[n] = std::move(ctx.outputs);
-      for (const auto& in : pn.inputs)
-        if (in.node >= 0 && --pending[in.node] == 0) release(in.node);
+      r.outputs[n] = cache.entries.at(n).outputs;
+      if (!pn.type->output_usage.empty()) r.maps.set(pn.type->output_usage, r.outputs[n].at(0));
     }
+  }
+
+  // The inputs of a node as its kernel reads them (grey sources promoted into colour slots).
+  auto inputs_of = [&](const PlannedNode& pn) {
+    std::vector<at::Tensor> ins;
+    for (const auto& in : pn.inputs) {
+      if (in.node < 0) {
+        ins.emplace_back();
+        continue;
+      }
+      at::Tensor t = r.outputs[in.node].at(in.slot);
+      ins.push_back(in.promote ? promote_to_color(t) : t);
+    }
+    return ins;
+  };
+  auto compute = [&](const PlannedNode& pn, std::vector<at::Tensor> ins) {
+    const Node& node = graph.nodes()[pn.index];
+    NodeContext ctx;
+    ctx.type = pn.type;
+    ctx.node_id = node.id;
+    ctx.batch = B;
+    ctx.res = opts.resolution;
+    ctx.dtype = dtype;
+    ctx.seed_offset = seed_offset;
+    ctx.output_kinds = pn.out_kinds;
+    ctx.inputs = std::move(ins);
+    RECORD_FUNCTION(pn.type->name, std::vector<c10::IValue>());
+    if (opts.timings) {
+      const auto t0 = std::chrono::steady_clock::now();
+      run_node(pn, ctx, params[pn.index]);
+      (*opts.timings)[node.id] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    } else {
+      run_node(pn, ctx, params[pn.index]);
+    }
+    return std::move(ctx.outputs);
+  };
+  // Bookkeeping after a node ran: its outputs, the release of inputs it was the last to read, the cache.
+  auto finish = [&](const PlannedNode& pn, std::vector<at::Tensor> outs) {
+    const int n = pn.index;
+    r.outputs[n] = std::move(outs);
+    for (const auto& in : pn.inputs)
+      if (in.node >= 0 && --pending[in.node] == 0 && !keep_all && plan[position[in.node]].type->output_usage.empty())
+        r.outputs[in.node].clear();
     if (!pn.type->output_usage.empty()) r.maps.set(pn.type->output_usage, r.outputs[n].at(0));
     if (reuse && constant[n]) {
       // Keep the outputs of constant nodes that something outside the constant part reads (or that
@@ -281,7 +306,71 @@ Evaluator::Impl::Run Evaluator::Impl::run(const EvalOptions& opts, const Paramet
     } else if (reuse) {
       cache.entries.erase(n);
     }
+  };
+
+  const int workers = node_workers(opts, to_run);
+  if (workers <= 1) {
+    for (const PlannedNode& pn : plan)
+      if (runs[pn.index]) finish(pn, compute(pn, inputs_of(pn)));
+    return r;
   }
+
+  // Independent branches side by side: each worker takes the earliest ready node in plan order and
+  // runs it with one intra-op thread (ATen's per-operation threads do not pay on these image sizes).
+  std::vector<int> waiting(N, 0);  // inputs (per edge) still to run
+  std::priority_queue<std::size_t, std::vector<std::size_t>, std::greater<>> ready;  // plan positions
+  for (std::size_t k = 0; k < plan.size(); ++k) {
+    const PlannedNode& pn = plan[k];
+    if (!runs[pn.index]) continue;
+    for (const auto& in : pn.inputs) waiting[pn.index] += in.node >= 0 && runs[in.node];
+    if (waiting[pn.index] == 0) ready.push(k);
+  }
+  std::mutex mu;
+  std::condition_variable cv;
+  std::exception_ptr failure;
+  std::size_t left = to_run;
+  const at::ThreadLocalState tls;  // grad mode, profiler and dispatch state of the caller
+  auto work = [&]() {
+    std::unique_lock<std::mutex> lock(mu);
+    while (true) {
+      cv.wait(lock, [&] { return failure || left == 0 || !ready.empty(); });
+      if (failure || left == 0) return;
+      const PlannedNode& pn = plan[ready.top()];
+      ready.pop();
+      std::vector<at::Tensor> ins = inputs_of(pn);
+      lock.unlock();
+      std::vector<at::Tensor> outs;
+      std::exception_ptr err;
+      try {
+        outs = compute(pn, std::move(ins));
+      } catch (...) {
+        err = std::current_exception();
+      }
+      lock.lock();
+      if (err) {
+        if (!failure) failure = err;
+        cv.notify_all();
+        return;
+      }
+      finish(pn, std::move(outs));
+      --left;
+      for (int m : pn.consumers)
+        if (runs[m] && --waiting[m] == 0) ready.push(static_cast<std::size_t>(position[m]));
+      cv.notify_all();
+    }
+  };
+  {
+    ScopedNumThreads one(1);
+    std::vector<std::thread> pool;
+    for (int w = 1; w < workers; ++w)
+      pool.emplace_back([&]() {
+        at::ThreadLocalStateGuard guard(tls);
+        work();
+      });
+    work();
+    for (auto& t : pool) t.join();
+  }
+  if (failure) std::rethrow_exception(failure);
   return r;
 }
 

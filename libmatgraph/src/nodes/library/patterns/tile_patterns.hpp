@@ -236,7 +236,8 @@ inline NodeType make_tile_generator() {
     const double half = 0.5 * maxv(scale) *
                         std::max((1.0 + maxv(-gap_x) + std::max(maxv(-gap_xr), 0.0)) * (1.0 + maxv(mid_x)),
                                  (1.0 + maxv(-gap_y) + std::max(maxv(-gap_yr), 0.0)) * (1.0 + maxv(mid_y)));
-    const bool rotated = maxv(at::abs(rot)) > 0.0 || maxv(rot_r) > 0.0 || turn_random;
+    // (rot_r is negative with Vertical_Offset: the layout is transposed, the rotation mirrored.)
+    const bool rotated = maxv(at::abs(rot)) > 0.0 || maxv(at::abs(rot_r)) > 0.0 || turn_random;
     const double aspect = std::max(fnx / fny, fny / fnx);
     const double reach =
         half * (rotated ? std::sqrt(2.0) * aspect : 1.0) + 0.5 * std::max(maxv(pr_x), maxv(pr_y)) + maxv(offr);
@@ -250,7 +251,6 @@ inline NodeType make_tile_generator() {
     // results go back into the image. Exact: the pixels left out would add zero (or keep `out` as
     // it is) with zero gradient.
     const bool radial_edge = kind == 2 || kind == 5 || kind == 12 || kind == 13;
-    const bool turned = maxv(at::abs(rot)) > 0.0 || maxv(at::abs(rot_r)) > 0.0 || turn_random;
     const at::Tensor Xd = X.detach(), Yd = Y.detach();
     // The pixels (flat indices, or undefined for all of them) the tile at offset (dr, dc) may reach.
     auto reached = [&](int dr, int dc) -> std::pair<bool, at::Tensor> {
@@ -272,7 +272,7 @@ inline NodeType make_tile_generator() {
       at::Tensor hxu = at::clamp(hx / fnx, 1e-6, 1e9), hyu = at::clamp(hy / fny, 1e-6, 1e9);
       at::Tensor grow = radial_edge ? 1.0 + 0.5 * px / at::minimum(hxu, hyu) : at::ones_like(hxu);
       const double margin = 1.01 * px;
-      at::Tensor hit = turned ? at::sqrt(cdx * cdx + cdy * cdy) <= at::sqrt(hxu * hxu + hyu * hyu) * grow + margin
+      at::Tensor hit = rotated ? at::sqrt(cdx * cdx + cdy * cdy) <= at::sqrt(hxu * hxu + hyu * hyu) * grow + margin
                               : (at::abs(cdx) <= hxu * grow + margin) & (at::abs(cdy) <= hyu * grow + margin);
       hit = hit.any(0);
       const std::int64_t count = hit.sum().item<std::int64_t>();

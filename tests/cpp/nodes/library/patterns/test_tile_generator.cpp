@@ -125,6 +125,29 @@ TEST_CASE("tile_generator: rotation turns the patterns, luminance variation dark
   CHECK(avg(lum) == Approx(0.5).margin(0.2));
 }
 
+TEST_CASE("tile_generator: large randomly rotated tiles are drawn whole, in both layouts", "[nodes][patterns_spots]") {
+  // Tiles twice their cell's size, added at low opacity (no overlap reaches 1): the image's total is
+  // the tiles' area whatever their rotation, unless some are cut off where they leave the cells
+  // visited around each pixel (the random rotation of a Vertical_Offset layout was once ignored there).
+  for (bool vertical : {false, true}) {
+    INFO("Vertical_Offset " << vertical);
+    auto total = [&](double rotation) {
+      return avg(tiles([&](Node& t) {
+        t.params["Nb_X"] = ParamValue::integer(4);
+        t.params["Nb_Y"] = ParamValue::integer(4);
+        t.params["Scale"] = ParamValue::real(2.2);
+        t.params["BlendingMode"] = ParamValue::choice(0);
+        t.params["GlobalOpacity"] = ParamValue::real(0.08);
+        t.params["Free_Rotation_Random"] = ParamValue::real(rotation);
+        t.params["Vertical_Offset"] = ParamValue::boolean(vertical);
+      }));
+    };
+    const double flat = total(0.0);
+    CHECK(flat == Approx(0.08 * 2.2 * 2.2).epsilon(0.02));
+    CHECK(total(90.0) == Approx(flat).epsilon(0.02));
+  }
+}
+
 TEST_CASE("tile_generator_color: tiles in Color on BackgroundColor", "[nodes][patterns_spots]") {
   Rig r;
   Node& t = r.add("t", "tile_generator_color");
