@@ -85,6 +85,13 @@ class Fit {
         rng_(static_cast<std::uint64_t>(o.seed) * 6364136223846793005ULL + 1442695040888963407ULL) {
     eo_.resolution = o.resolution;
     eo_.seed = o.graph_seed;
+    // At 256 px and below ATen's per-operation threads cost more than they save in the render, the
+    // loss and the backward (docs/performance.md): steps run on one intra-op thread and give the
+    // library's threads to the forward's independent branches instead.
+    if (o.resolution <= 256) {
+      eo_.node_threads = num_threads();
+      step_threads_ = 1;
+    }
     if (o.search_rounds > 0) searchable_ = optim_detail::search_parameters(graph, o.search_parameters, reg);
     all_ = parameters_of(graph, false, false, reg);
     res_.parameters = space_.keys();
@@ -180,6 +187,7 @@ class Fit {
   // Evaluates the current point, then takes an Adam step from it (or, when the loss diverges,
   // goes back to the best point with half the learning rate); returns the loss.
   double gradient_step(double lr) {
+    ScopedNumThreads threads(step_threads_);  // 0: as the caller set them
     at::Tensor l = lt_->distance(render(ev_.evaluate(eo_, merged(space_.values(), discrete_)), o_.render)).mean();
     const double lv = l.item<double>();
     if (!std::isfinite(lv)) throw EvalError(fmt::format("optimize: the loss became {} at step {}", lv, step_));
@@ -245,6 +253,7 @@ class Fit {
   int step_ = 0;
   double lr_factor_ = 1.0;  // halved whenever the loss diverges (and the best point is restored)
   int halvings_ = 0;
+  int step_threads_ = 0;
 };
 
 }  // namespace
