@@ -2,6 +2,7 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include <dlfcn.h>
 #include <malloc.h>
 #include <atomic>
 #include <cstdlib>
@@ -39,13 +40,28 @@ void tune_malloc() {
 
 std::once_flag g_malloc_once;
 
+// OpenBLAS (Debian's libopenblas0-pthread behind torch's matrix products) keeps its own pool of
+// one thread per core, whose idle threads spin in sched_yield: with the library's workers each on
+// one intra-op thread, they took ~40 % of the CPU in sampling (perf). Its thread count follows the
+// intra-op count. Looked up at run time: other BLAS builds have no such function.
+void set_blas_threads(int n) {
+  using Setter = void (*)(int);
+  static const auto setter = reinterpret_cast<Setter>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
+  if (setter && n > 0) setter(n);
+}
+
+void set_all_threads(int n) {
+  at::set_num_threads(n);
+  set_blas_threads(n);
+}
+
 }  // namespace
 
 void set_num_threads(int n) {
   // Debian's torch starts with one intra-op thread whatever the machine: always set it explicitly.
   g_configured = true;
   std::call_once(g_malloc_once, tune_malloc);  // (training measured a third faster with it)
-  at::set_num_threads(n > 0 ? n : default_threads());
+  set_all_threads(n > 0 ? n : default_threads());
 }
 
 int num_threads() {
@@ -57,16 +73,16 @@ ScopedNumThreads::ScopedNumThreads(int n) {
   if (n <= 0) return;
   ensure_runtime();  // so that the count restored later is the configured one, not ATen's initial one
   previous_ = at::get_num_threads();
-  if (previous_ != n) at::set_num_threads(n);
+  if (previous_ != n) set_all_threads(n);
 }
 
 ScopedNumThreads::~ScopedNumThreads() {
-  if (previous_ > 0 && at::get_num_threads() != previous_) at::set_num_threads(previous_);
+  if (previous_ > 0 && at::get_num_threads() != previous_) set_all_threads(previous_);
 }
 
 void ensure_runtime() {
   std::call_once(g_malloc_once, tune_malloc);
-  if (!g_configured.exchange(true)) at::set_num_threads(default_threads());
+  if (!g_configured.exchange(true)) set_all_threads(default_threads());
 }
 
 std::shared_ptr<spdlog::logger> logger() {
