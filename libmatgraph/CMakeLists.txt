@@ -21,8 +21,8 @@ set(MATGRAPH_SOURCES
   src/sequence/delinearize.cpp src/sequence/linearize.cpp src/sequence/vocabulary.cpp
   src/models/encoder_train.cpp src/models/layers.cpp src/models/model.cpp src/models/model_files.cpp src/models/networks.cpp src/models/train.cpp
   src/models/training_data.cpp
-  src/sampling/edge_sampler.cpp src/sampling/generate.cpp src/sampling/node_sampler.cpp src/sampling/nucleus.cpp
-  src/sampling/param_sampler.cpp src/sampling/prefix.cpp src/sampling/sampler.cpp)
+  src/sampling/edge_sampler.cpp src/sampling/finished_rows.cpp src/sampling/generate.cpp src/sampling/node_sampler.cpp
+  src/sampling/nucleus.cpp src/sampling/param_sampler.cpp src/sampling/prefix.cpp src/sampling/sampler.cpp)
 
 # The node types: MATGRAPH_NODE_SOURCES, listed by folder in src/nodes/nodes.cmake.
 include(src/nodes/nodes.cmake)

@@ -55,6 +55,27 @@ double max_diff(const at::Tensor& a, const at::Tensor& b) {
 
 }  // namespace
 
+TEST_CASE("a decoding session keeps chosen rows and decodes them as before", "[models]") {
+  Model m = random_model();
+  at::NoGradGuard ng;
+  const at::Tensor cond = at::randn({3, 300});
+  const GraphSequences s = linearize(graphs()[0], m.vocabulary());
+  auto [slots, mask] = slot_tensors({s.slots, s.slots, s.slots});
+  const auto T = static_cast<std::int64_t>(s.edges.size());
+  DecodeState all = m.begin_edges(cond, 3, slots, mask, T), kept = m.begin_edges(cond, 3, slots, mask, T);
+  for (std::int64_t t = 0; t + 1 < T; ++t) {
+    const int e = s.edges[static_cast<std::size_t>(t)];
+    if (t == 2) keep_rows(kept, {2, 0});  // drop row 1, swap the others, mid-sequence
+    at::Tensor la = m.step_edges(all, {{e, e, e}});
+    at::Tensor lk = m.step_edges(kept, {std::vector<int>(static_cast<std::size_t>(kept.batch), e)});
+    if (t < 2) continue;
+    REQUIRE(lk.size(0) == 2);
+    CHECK(max_diff(lk[0], la[2]) < 1e-5);
+    CHECK(max_diff(lk[1], la[0]) < 1e-5);
+  }
+  CHECK_THROWS_AS(keep_rows(kept, {5}), ModelError);
+}
+
 TEST_CASE("incremental decoding gives the teacher-forced logits", "[models]") {
   Model m = random_model();
   const Vocabulary& v = m.vocabulary();

@@ -57,6 +57,10 @@ struct MATGRAPH_API DecodeState {
   at::Tensor memory_mask;                ///< edges: B x S, true for real slots
 };
 
+/// Keeps only the batch rows `rows` of a decoding session, in that order (a sampler stops decoding
+/// the samples that are finished); step and capacity stay. ModelError on a row outside the batch.
+MATGRAPH_API void keep_rows(DecodeState& s, const std::vector<std::int64_t>& rows);
+
 /// The inputs of one incremental decoding step for a batch (one entry per sample); the position
 /// is the state's step. "next_*" are the auxiliary values of the token about to be predicted,
 /// which the sampler always knows (they follow from the node types).

@@ -317,7 +317,7 @@ Evaluator::Impl::Run Evaluator::Impl::run(const EvalOptions& opts, const Paramet
 
   // Independent branches side by side: each worker takes the earliest ready node in plan order and
   // runs it with one intra-op thread (ATen's per-operation threads do not pay on these image sizes).
-  std::vector<int> waiting(N, 0);  // inputs (per edge) still to run
+  std::vector<int> waiting(N, 0);                                                    // inputs (per edge) still to run
   std::priority_queue<std::size_t, std::vector<std::size_t>, std::greater<>> ready;  // plan positions
   for (std::size_t k = 0; k < plan.size(); ++k) {
     const PlannedNode& pn = plan[k];

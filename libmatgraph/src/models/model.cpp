@@ -330,6 +330,28 @@ at::Tensor Model::step_edges(DecodeState& s, const EdgeStepInput& in) const {
   return e.pointer_logits(h, s.memory, s.memory_mask).squeeze(1);
 }
 
+void keep_rows(DecodeState& s, const std::vector<std::int64_t>& rows) {
+  for (std::int64_t r : rows)
+    if (r < 0 || r >= s.batch) throw ModelError(fmt::format("keep_rows: row {} outside a batch of {}", r, s.batch));
+  const at::Tensor idx = at::tensor(rows, at::kLong);
+  auto keep = [&](at::Tensor& t) {
+    if (t.defined() && t.dim() > 0 && t.size(0) == s.batch) t = t.index_select(0, idx);
+  };
+  // Caches: only the steps taken so far are ever read, so only they are copied.
+  auto keep_cache = [&](at::Tensor& t) {
+    at::Tensor fresh =
+        at::empty({static_cast<std::int64_t>(rows.size()), t.size(1), t.size(2), t.size(3)}, t.options());
+    if (s.step > 0) fresh.narrow(2, 0, s.step).copy_(t.narrow(2, 0, s.step).index_select(0, idx));
+    t = fresh;
+  };
+  for (auto& k : s.keys) keep_cache(k);
+  for (auto& v : s.values) keep_cache(v);
+  keep(s.condition);
+  keep(s.memory);
+  keep(s.memory_mask);
+  s.batch = static_cast<std::int64_t>(rows.size());
+}
+
 DecodeState Model::begin_params(const at::Tensor& condition, std::int64_t batch, const at::Tensor& nodes,
                                 const at::Tensor& node_mask, const at::Tensor& adjacency, std::int64_t capacity) const {
   at::NoGradGuard ng;

@@ -204,18 +204,20 @@ void sample_edges(const Model& m, const at::Tensor& cond, Batch& b, const Sample
   const bool guide = cond.defined() && o.guidance != 1.0;
   DecodeState su = guide ? m.begin_edges({}, B, slots, mask, cap) : DecodeState{};
   const auto S = slots.size(1);
+  std::vector<std::size_t> alive(b.size());  // the draft in each row of the decoding states
+  for (std::size_t k = 0; k < b.size(); ++k) alive[k] = k;
   for (int t = 0; t + 1 < cap; ++t) {
-    bool any = false;
+    if (!drop_finished_rows(
+            alive, [&](std::size_t k) { return states[k].done; }, st, guide ? &su : nullptr))
+      break;
     EdgeStepInput in;
-    for (std::size_t k = 0; k < b.size(); ++k) {
-      any = any || !states[k].done;
-      in.slot.push_back(states[k].done ? 1 : b[k]->edges.back());
-    }
-    if (!any) break;
+    for (std::size_t k : alive) in.slot.push_back(states[k].done ? 1 : b[k]->edges.back());
     at::Tensor logits = guided(m.step_edges(st, in), guide ? m.step_edges(su, in) : at::Tensor(), o.guidance);
-    for (std::size_t k = 0; k < b.size(); ++k)
+    for (std::size_t j = 0; j < alive.size(); ++j) {
+      const std::size_t k = alive[j];
       if (!states[k].done)
-        choose_pointer(*b[k], states[k], t, logits[static_cast<std::int64_t>(k)].data_ptr<float>(), S, c.max_edges, o);
+        choose_pointer(*b[k], states[k], t, logits[static_cast<std::int64_t>(j)].data_ptr<float>(), S, c.max_edges, o);
+    }
   }
   for (Draft* d : b)
     if (!d->failed && (d->edges.size() < 2 || d->edges.back() != 1))

@@ -1,6 +1,7 @@
 #pragma once
 // Internal to the sampling area: nucleus sampling over a validity mask, and the three stages.
 #include <bitset>
+#include <functional>
 #include <random>
 #include <string>
 #include <vector>
@@ -18,6 +19,13 @@ int nucleus(const float* logits, const std::vector<char>& allowed, double top_p,
 /// Classifier-free guidance: lu + w (lc - lu), -inf where either is not finite; lc when lu is
 /// undefined (no guidance). Contiguous.
 at::Tensor guided(const at::Tensor& lc, const at::Tensor& lu, double w);
+
+/// Lockstep decoding over a batch whose samples finish at different steps: alive[j] is the sample
+/// in row j of the decoding states. Once an eighth of the rows are finished (done(sample)), their
+/// rows leave `st` (and `su`, when given), so the batch shrinks instead of running to its longest
+/// sample. Returns false when every sample is finished.
+bool drop_finished_rows(std::vector<std::size_t>& alive, const std::function<bool(std::size_t)>& done, DecodeState& st,
+                        DecodeState* su);
 
 /// The state of one sample across the stages.
 struct Draft {

@@ -258,28 +258,28 @@ void sample_params(const Model& m, const at::Tensor& cond, Batch& b, const Sampl
                        ? m.begin_params({}, static_cast<std::int64_t>(b.size()), g.nodes, g.node_mask, g.adjacency, cap)
                        : DecodeState{};
   std::vector<Next> next(b.size());
+  std::vector<std::size_t> alive(b.size());  // the draft in each row of the decoding states
+  for (std::size_t k = 0; k < b.size(); ++k) alive[k] = k;
   for (int t = 0; t < cap; ++t) {
-    bool any = false;
+    if (!drop_finished_rows(
+            alive, [&](std::size_t k) { return cur[k].done; }, st, guide ? &su : nullptr))
+      break;
     ParamStepInput in;
-    for (std::size_t k = 0; k < b.size(); ++k) {
+    for (std::size_t k : alive) {
       Draft& d = *b[k];
-      if (!cur[k].done) {
-        next[k] = peek(cur[k], v, static_cast<int>(d.param_tokens.size()), cap);
-        any = true;
-      } else {
-        next[k] = Next{};
-      }
+      next[k] = cur[k].done ? Next{} : peek(cur[k], v, static_cast<int>(d.param_tokens.size()), cap);
       in.token.push_back(cur[k].done ? v.param_stop() : d.param_tokens.back());
       in.next_key.push_back(next[k].key);
       in.next_vector.push_back(next[k].vec);
       in.next_array.push_back(next[k].arr);
       in.next_node.push_back(next[k].node);
     }
-    if (!any) break;
     // (forced tokens still go through the network: they fill the key/value cache)
     at::Tensor logits = guided(m.step_params(st, in), guide ? m.step_params(su, in) : at::Tensor(), w);
-    for (std::size_t k = 0; k < b.size(); ++k)
-      if (!cur[k].done) choose_param(*b[k], cur[k], next[k], logits[static_cast<std::int64_t>(k)], v, o);
+    for (std::size_t j = 0; j < alive.size(); ++j) {
+      const std::size_t k = alive[j];
+      if (!cur[k].done) choose_param(*b[k], cur[k], next[k], logits[static_cast<std::int64_t>(j)], v, o);
+    }
   }
   for (std::size_t k = 0; k < b.size(); ++k) {
     Draft& d = *b[k];

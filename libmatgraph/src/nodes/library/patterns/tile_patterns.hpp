@@ -273,7 +273,7 @@ inline NodeType make_tile_generator() {
       at::Tensor grow = radial_edge ? 1.0 + 0.5 * px / at::minimum(hxu, hyu) : at::ones_like(hxu);
       const double margin = 1.01 * px;
       at::Tensor hit = rotated ? at::sqrt(cdx * cdx + cdy * cdy) <= at::sqrt(hxu * hxu + hyu * hyu) * grow + margin
-                              : (at::abs(cdx) <= hxu * grow + margin) & (at::abs(cdy) <= hyu * grow + margin);
+                               : (at::abs(cdx) <= hxu * grow + margin) & (at::abs(cdy) <= hyu * grow + margin);
       hit = hit.any(0);
       const std::int64_t count = hit.sum().item<std::int64_t>();
       if (count == 0) return {false, at::Tensor()};
