@@ -7,7 +7,7 @@ set(MATGRAPH_SOURCES
   src/core/runtime.cpp src/core/version.cpp
   src/graph/format_upgrade.cpp src/graph/graph.cpp src/graph/json.cpp src/graph/registry.cpp src/graph/validate.cpp
   src/eval/context.cpp src/eval/evaluator.cpp src/eval/maps.cpp src/eval/params.cpp
-  src/nodes/ops.cpp src/nodes/ops_directional_blur.cpp
+  src/nodes/ops.cpp src/nodes/ops_directional_blur.cpp src/nodes/ops_perlin.cpp
   src/render/render.cpp
   src/io/image_io.cpp src/io/plot.cpp src/io/safetensors.cpp src/io/text.cpp src/io/text_files.cpp
   src/sbs/function_graph.cpp src/sbs/importer.cpp src/sbs/node_mapping.cpp src/sbs/package.cpp src/sbs/values.cpp

@@ -156,7 +156,8 @@ at::Tensor to_gray(const at::Tensor& color, const at::Tensor& w) {
   return (color * w.view({w.size(0), 4, 1, 1})).sum(1, true);
 }
 
-at::Tensor perlin(std::int64_t res, std::int64_t cells, const at::Tensor& angles, const at::TensorOptions& o) {
+at::Tensor perlin_reference(std::int64_t res, std::int64_t cells, const at::Tensor& angles,
+                            const at::TensorOptions& o) {
   const std::int64_t B = angles.size(0);
   auto [u, v] = uv_grid(res, o);
   at::Tensor x = u * static_cast<double>(cells), y = v * static_cast<double>(cells);

@@ -102,6 +102,8 @@ inline at::Tensor fade(const at::Tensor& t) { return t * t * t * (t * (t * 6.0 -
 /// Periodic 2D gradient (Perlin) noise with `cells` lattice cells per tile. angles: B x cells^2 lattice
 /// gradient angles (radians). Returns B x 1 x R x R values in about [-0.7, 0.7].
 at::Tensor perlin(std::int64_t res, std::int64_t cells, const at::Tensor& angles, const at::TensorOptions& o);
+/// The same noise from ATen's elementwise operations (the fused kernel's oracle; equal bit for bit).
+at::Tensor perlin_reference(std::int64_t res, std::int64_t cells, const at::Tensor& angles, const at::TensorOptions& o);
 
 /// Frequencies of the rfft2 grid of an H x W image in cycles per tile: kx (1 x 1 x 1 x W/2+1) and
 /// ky (1 x 1 x H x 1, signed), in that order (like uv_grid).
