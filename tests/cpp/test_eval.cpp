@@ -402,3 +402,43 @@ TEST_CASE("independent branches evaluated side by side give the results of one n
   o.node_threads = 2;
   CHECK_THROWS_WITH(Evaluator(g, reg).evaluate(o), Catch::Contains("node 'b'") && Catch::Contains("kernel failed"));
 }
+
+TEST_CASE("the fused kernels give their reference implementations' results", "[eval][kernels]") {
+  // MATGRAPH_REFERENCE_KERNELS=1 runs the ATen reference of every fused kernel (ops.hpp).
+  std::vector<Graph> graphs;
+  for (const char* name : {"bricks", "marble", "rusted_metal", "wood", "tiles"})
+    graphs.push_back(mgtest::example(name));
+  for (const char* type : {"perlin_noise", "clouds_2", "fractal_sum_base", "bnw_spots_1", "dirt_gradient"})
+    graphs.push_back(mgtest::harness(type));
+  for (const Graph& g : graphs) {
+    INFO(g.name);
+    auto run = [&](bool reference) {
+      if (reference) setenv("MATGRAPH_REFERENCE_KERNELS", "1", 1);
+      else unsetenv("MATGRAPH_REFERENCE_KERNELS");
+      ParameterSet p = parameters_of(g, /*continuous_only=*/true, /*requires_grad=*/true);
+      EvalOptions o = at_res(64);
+      Maps m = Evaluator(g).evaluate(o, p);
+      at::Tensor total = at::zeros({}, at::kFloat);
+      for (const auto& usage : Maps::usages())
+        if (m.get(usage).defined())
+          total =
+              total + (m.get(usage) * at::linspace(0.5, 1.5, m.get(usage).numel()).view(m.get(usage).sizes())).sum();
+      if (total.requires_grad()) total.backward();
+      std::vector<at::Tensor> grads;
+      for (const auto& [k, v] : p.values) grads.push_back(v.grad());
+      unsetenv("MATGRAPH_REFERENCE_KERNELS");
+      return std::make_pair(m, grads);
+    };
+    auto [fused, gf] = run(false);
+    auto [reference, gr] = run(true);
+    for (const auto& usage : Maps::usages())
+      if (reference.get(usage).defined()) CHECK(at::equal(fused.get(usage), reference.get(usage)));
+    REQUIRE(gf.size() == gr.size());
+    for (std::size_t i = 0; i < gf.size(); ++i) {
+      if (!gr[i].defined()) continue;
+      REQUIRE(gf[i].defined());
+      const double scale = gr[i].abs().max().item<double>() + 1e-3;
+      CHECK((gf[i] - gr[i]).abs().max().item<double>() / scale < 1e-4);
+    }
+  }
+}

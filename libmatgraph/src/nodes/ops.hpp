@@ -103,6 +103,9 @@ inline at::Tensor fade(const at::Tensor& t) { return t * t * t * (t * (t * 6.0 -
 /// gradient angles (radians). Returns B x 1 x R x R values in about [-0.7, 0.7].
 at::Tensor perlin(std::int64_t res, std::int64_t cells, const at::Tensor& angles, const at::TensorOptions& o);
 /// The same noise from ATen's elementwise operations (the fused kernel's oracle; equal bit for bit).
+/// With the environment variable MATGRAPH_REFERENCE_KERNELS=1, the fused kernels (perlin) run their
+/// reference implementations instead: the tests compare the two, and a suspected kernel bug can be
+/// checked without a rebuild.
 at::Tensor perlin_reference(std::int64_t res, std::int64_t cells, const at::Tensor& angles, const at::TensorOptions& o);
 
 /// Frequencies of the rfft2 grid of an H x W image in cycles per tile: kx (1 x 1 x 1 x W/2+1) and

@@ -8,6 +8,8 @@
 #include <torch/csrc/autograd/custom_function.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <vector>
 
 #include "nodes/ops.hpp"
@@ -141,7 +143,13 @@ struct PerlinFunction : public torch::autograd::Function<PerlinFunction> {
 
 }  // namespace
 
+bool reference_kernels() {
+  const char* env = std::getenv("MATGRAPH_REFERENCE_KERNELS");
+  return env && std::strcmp(env, "1") == 0;
+}
+
 at::Tensor perlin(std::int64_t res, std::int64_t cells, const at::Tensor& angles, const at::TensorOptions& o) {
+  if (reference_kernels()) return perlin_reference(res, cells, angles, o);
   at::Tensor a = angles.to(o.dtype());
   return PerlinFunction::apply(at::cos(a), at::sin(a), a.size(0), res, cells);
 }
