@@ -4,7 +4,7 @@ configure_file(include/matgraph/version.hpp.in ${PROJECT_BINARY_DIR}/include/mat
 # fails when a .cpp under src/ or cli/ is missing here. One folder per area; each area's public
 # surface is one header in include/matgraph/.
 set(MATGRAPH_SOURCES
-  src/core/runtime.cpp src/core/version.cpp
+  src/core/runtime.cpp src/core/version.cpp src/core/worker_threads.cpp
   src/graph/format_upgrade.cpp src/graph/graph.cpp src/graph/json.cpp src/graph/registry.cpp src/graph/validate.cpp
   src/eval/context.cpp src/eval/evaluator.cpp src/eval/maps.cpp src/eval/params.cpp
   src/nodes/ops.cpp src/nodes/ops_directional_blur.cpp src/nodes/ops_perlin.cpp

@@ -15,6 +15,14 @@
 
 namespace matgraph::core_detail {
 
+/// Runs job(w) for w = 0 .. n - 1 at the same time: w = 0 on the calling thread, the others on the
+/// library's persistent worker threads, each with one intra-op thread (set for that thread only:
+/// the process-wide count and ATen's caches are not touched, so work after it runs as before).
+/// Returns once every call has returned, rethrowing the first exception. While another thread's job
+/// holds the workers, runs job(0) alone. Returns the number of calls made (n or 1). The job shares
+/// its work out itself (a queue the calls take from).
+int run_on_workers(int n, const std::function<void(int)>& job);
+
 /// Calls `item(i)` for every i in [0, count) on up to `workers` threads (the calling thread is one
 /// of them), each thread taking the next unclaimed index. Every worker runs with one ATen intra-op
 /// thread (a ScopedNumThreads(1) around the whole pool), so results do not depend on the number of

@@ -13,6 +13,7 @@
 #include <queue>
 #include <thread>
 
+#include "core/workers.hpp"
 #include "eval/internal.hpp"
 #include "matgraph/eval.hpp"
 
@@ -359,17 +360,11 @@ Evaluator::Impl::Run Evaluator::Impl::run(const EvalOptions& opts, const Paramet
       cv.notify_all();
     }
   };
-  {
-    ScopedNumThreads one(1);
-    std::vector<std::thread> pool;
-    for (int w = 1; w < workers; ++w)
-      pool.emplace_back([&]() {
-        at::ThreadLocalStateGuard guard(tls);
-        work();
-      });
+  core_detail::run_on_workers(workers, [&](int w) {
+    if (w == 0) return work();
+    at::ThreadLocalStateGuard guard(tls);
     work();
-    for (auto& t : pool) t.join();
-  }
+  });
   if (failure) std::rethrow_exception(failure);
   return r;
 }
