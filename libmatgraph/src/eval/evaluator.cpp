@@ -11,7 +11,6 @@
 #include <functional>
 #include <mutex>
 #include <queue>
-#include <thread>
 
 #include "core/workers.hpp"
 #include "eval/internal.hpp"
@@ -99,6 +98,7 @@ struct Evaluator::Impl {
   NodeParams node_params(const PlannedNode& pn, const ParameterSet& overrides, std::int64_t B,
                          at::ScalarType dtype) const;
   void run_node(const PlannedNode& pn, NodeContext& ctx, const NodeParams& params) const;
+  class Evaluation;  // one run() call
 };
 
 Evaluator::Evaluator(Graph g, const Registry& reg) : impl_(std::make_unique<Impl>()) {
@@ -183,190 +183,232 @@ NodeParams Evaluator::Impl::node_params(const PlannedNode& pn, const ParameterSe
   return params;
 }
 
-// Evaluation in three passes over the plan: which nodes are constant (no parameter needing a
-// gradient, every input constant) and unchanged since the last evaluation (then their kept outputs
-// are reused), which must run (those the maps, or evaluate_all, need and cannot reuse), then the
-// run itself, each output released after its last consumer unless kept.
-Evaluator::Impl::Run Evaluator::Impl::run(const EvalOptions& opts, const ParameterSet& overrides, bool keep_all) const {
-  ensure_runtime();
-  if (!power_of_two(opts.resolution) || opts.resolution < 16 || opts.resolution > 4096)
-    throw EvalError(fmt::format("resolution {} is not a power of two from 16 to 4096", opts.resolution));
-  for (const auto& [k, t] : overrides.values)
-    if (!param_index.count(k)) throw EvalError(fmt::format("unknown parameter '{}' (keys are \"node/param\")", k));
-  const std::int64_t B = overrides.batch();
-  const at::ScalarType dtype = opts.precision == Precision::Float64 ? at::kDouble : at::kFloat;
-  const std::int64_t seed_offset = opts.seed ? *opts.seed : graph.seed;
-  const std::size_t N = graph.nodes().size();
-
-  std::vector<NodeParams> params(N);
-  std::vector<char> constant(N, 0), same(N, 0), runs(N, 0), needed(N, 0);
-  std::unique_lock<std::mutex> lock(cache.mutex, std::try_to_lock);  // busy (another thread): no reuse
-  const bool reuse = opts.reuse_unchanged && lock.owns_lock() && !opts.timings;
-  if (reuse &&
-      (cache.resolution != opts.resolution || cache.dtype != dtype || cache.batch != B || cache.seed != seed_offset)) {
-    cache.entries.clear();
-    cache.resolution = opts.resolution;
-    cache.dtype = dtype;
-    cache.batch = B;
-    cache.seed = seed_offset;
-  }
-  for (const PlannedNode& pn : plan) {
-    const int n = pn.index;
-    params[n] = node_params(pn, overrides, B, dtype);
-    if (!reuse) continue;
-    bool c = true, s = true;
-    for (const auto& [name, v] : params[n]) c = c && !v.requires_grad();
-    for (const auto& in : pn.inputs)
-      if (in.node >= 0) {
-        c = c && constant[in.node];
-        s = s && same[in.node];
-      }
-    constant[n] = c;
-    auto it = cache.entries.find(n);
-    same[n] = c && s && it != cache.entries.end() && same_values(it->second.params, params[n]);
-  }
-  for (auto k = plan.size(); k-- > 0;) {
-    const PlannedNode& pn = plan[k];
-    const int n = pn.index;
-    bool need = keep_all || !pn.type->output_usage.empty();
-    for (int m : pn.consumers) need = need || runs[m];
-    needed[n] = need;
-    const bool kept = same[n] && !cache.entries.at(n).outputs.empty();
-    runs[n] = need && !kept;
+// One evaluation, in three passes over the plan: which nodes are constant (no parameter needing a
+// gradient, every input constant) and unchanged since the last evaluation (their kept outputs are
+// reused), which must run (those the maps, or evaluate_all, need and cannot reuse), then the run
+// itself, one node at a time or independent branches side by side, each output released after its
+// last consumer unless kept.
+class Evaluator::Impl::Evaluation {
+ public:
+  Evaluation(const Impl& im, const EvalOptions& opts, const ParameterSet& overrides, bool keep_all)
+      : im_(im),
+        opts_(opts),
+        keep_all_(keep_all),
+        B_(overrides.batch()),
+        dtype_(opts.precision == Precision::Float64 ? at::kDouble : at::kFloat),
+        seed_(opts.seed ? *opts.seed : im.graph.seed),
+        lock_(im.cache.mutex, std::try_to_lock),  // busy (another thread evaluating): no reuse
+        reuse_(opts.reuse_unchanged && lock_.owns_lock() && !opts.timings) {
+    const std::size_t N = im.graph.nodes().size();
+    params_.resize(N);
+    constant_.assign(N, 0);
+    same_.assign(N, 0);
+    runs_.assign(N, 0);
+    needed_.assign(N, 0);
+    pending_.assign(N, 0);
+    r_.outputs.resize(N);
+    find_unchanged(overrides);
+    find_runs();
   }
 
-  Run r;
-  r.outputs.resize(N);
-  std::vector<int> pending(N, 0);  // consumers still to run, per node (one per edge)
-  for (const PlannedNode& pn : plan)
-    for (int m : pn.consumers) pending[pn.index] += runs[m];
-  std::size_t to_run = 0;
-  // Nodes that do not run: reused outputs, or dropped entries.
-  for (const PlannedNode& pn : plan) {
-    const int n = pn.index;
-    if (runs[n]) {
-      ++to_run;
-    } else if (!needed[n]) {
-      if (reuse && !same[n]) cache.entries.erase(n);  // kept outputs stay valid only while nothing changed
+  Run run() {
+    const int workers = node_workers(opts_, to_run_);
+    if (workers <= 1) {
+      for (const PlannedNode& pn : im_.plan)
+        if (runs_[pn.index]) finish(pn, compute(pn, inputs_of(pn)));
     } else {
-      r.outputs[n] = cache.entries.at(n).outputs;
-      if (!pn.type->output_usage.empty()) r.maps.set(pn.type->output_usage, r.outputs[n].at(0));
+      side_by_side(workers);
+    }
+    return std::move(r_);
+  }
+
+ private:
+  // Pass 1: every node's parameters; which nodes are constant and unchanged since the last run.
+  void find_unchanged(const ParameterSet& overrides) {
+    ReuseCache& cache = im_.cache;
+    if (reuse_ &&
+        (cache.resolution != opts_.resolution || cache.dtype != dtype_ || cache.batch != B_ || cache.seed != seed_)) {
+      cache.entries.clear();
+      cache.resolution = opts_.resolution;
+      cache.dtype = dtype_;
+      cache.batch = B_;
+      cache.seed = seed_;
+    }
+    for (const PlannedNode& pn : im_.plan) {
+      const int n = pn.index;
+      params_[n] = im_.node_params(pn, overrides, B_, dtype_);
+      if (!reuse_) continue;
+      bool c = true, s = true;
+      for (const auto& [name, v] : params_[n]) c = c && !v.requires_grad();
+      for (const auto& in : pn.inputs)
+        if (in.node >= 0) {
+          c = c && constant_[in.node];
+          s = s && same_[in.node];
+        }
+      constant_[n] = c;
+      auto it = cache.entries.find(n);
+      same_[n] = c && s && it != cache.entries.end() && same_values(it->second.params, params_[n]);
+    }
+  }
+
+  // Pass 2 (backwards): which nodes are needed and which of them must run; the others' kept outputs.
+  void find_runs() {
+    const auto& plan = im_.plan;
+    ReuseCache& cache = im_.cache;
+    for (auto k = plan.size(); k-- > 0;) {
+      const PlannedNode& pn = plan[k];
+      const int n = pn.index;
+      bool need = keep_all_ || !pn.type->output_usage.empty();
+      for (int m : pn.consumers) need = need || runs_[m];
+      needed_[n] = need;
+      runs_[n] = need && !(same_[n] && !cache.entries.at(n).outputs.empty());
+    }
+    for (const PlannedNode& pn : plan) {
+      const int n = pn.index;
+      for (int m : pn.consumers) pending_[n] += runs_[m];
+      if (runs_[n]) {
+        ++to_run_;
+      } else if (!needed_[n]) {
+        if (reuse_ && !same_[n]) cache.entries.erase(n);  // kept outputs stay valid only while nothing changed
+      } else {
+        r_.outputs[n] = cache.entries.at(n).outputs;
+        if (!pn.type->output_usage.empty()) r_.maps.set(pn.type->output_usage, r_.outputs[n].at(0));
+      }
     }
   }
 
   // The inputs of a node as its kernel reads them (grey sources promoted into colour slots).
-  auto inputs_of = [&](const PlannedNode& pn) {
+  std::vector<at::Tensor> inputs_of(const PlannedNode& pn) const {
     std::vector<at::Tensor> ins;
     for (const auto& in : pn.inputs) {
       if (in.node < 0) {
         ins.emplace_back();
         continue;
       }
-      at::Tensor t = r.outputs[in.node].at(in.slot);
+      at::Tensor t = r_.outputs[in.node].at(in.slot);
       ins.push_back(in.promote ? promote_to_color(t) : t);
     }
     return ins;
-  };
-  auto compute = [&](const PlannedNode& pn, std::vector<at::Tensor> ins) {
-    const Node& node = graph.nodes()[pn.index];
+  }
+
+  std::vector<at::Tensor> compute(const PlannedNode& pn, std::vector<at::Tensor> ins) const {
+    const Node& node = im_.graph.nodes()[pn.index];
     NodeContext ctx;
     ctx.type = pn.type;
     ctx.node_id = node.id;
-    ctx.batch = B;
-    ctx.res = opts.resolution;
-    ctx.dtype = dtype;
-    ctx.seed_offset = seed_offset;
+    ctx.batch = B_;
+    ctx.res = opts_.resolution;
+    ctx.dtype = dtype_;
+    ctx.seed_offset = seed_;
     ctx.output_kinds = pn.out_kinds;
     ctx.inputs = std::move(ins);
     RECORD_FUNCTION(pn.type->name, std::vector<c10::IValue>());
-    if (opts.timings) {
+    if (opts_.timings) {
       const auto t0 = std::chrono::steady_clock::now();
-      run_node(pn, ctx, params[pn.index]);
-      (*opts.timings)[node.id] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      im_.run_node(pn, ctx, params_[pn.index]);
+      (*opts_.timings)[node.id] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     } else {
-      run_node(pn, ctx, params[pn.index]);
+      im_.run_node(pn, ctx, params_[pn.index]);
     }
     return std::move(ctx.outputs);
-  };
-  // Bookkeeping after a node ran: its outputs, the release of inputs it was the last to read, the cache.
-  auto finish = [&](const PlannedNode& pn, std::vector<at::Tensor> outs) {
-    const int n = pn.index;
-    r.outputs[n] = std::move(outs);
-    for (const auto& in : pn.inputs)
-      if (in.node >= 0 && --pending[in.node] == 0 && !keep_all && plan[position[in.node]].type->output_usage.empty())
-        r.outputs[in.node].clear();
-    if (!pn.type->output_usage.empty()) r.maps.set(pn.type->output_usage, r.outputs[n].at(0));
-    if (reuse && constant[n]) {
-      // Keep the outputs of constant nodes that something outside the constant part reads (or that
-      // are maps); for the others only their parameters, to know they did not change.
-      bool frontier = !pn.type->output_usage.empty();
-      for (int m : pn.consumers) frontier = frontier || !constant[m];
-      ReuseCache::Entry& e = cache.entries[n];
-      e.params = std::move(params[n]);
-      e.outputs = frontier ? r.outputs[n] : std::vector<at::Tensor>{};
-    } else if (reuse) {
-      cache.entries.erase(n);
-    }
-  };
+  }
 
-  const int workers = node_workers(opts, to_run);
-  if (workers <= 1) {
-    for (const PlannedNode& pn : plan)
-      if (runs[pn.index]) finish(pn, compute(pn, inputs_of(pn)));
-    return r;
+  // After a node ran: its outputs, the release of inputs it was the last to read, the cache.
+  void finish(const PlannedNode& pn, std::vector<at::Tensor> outs) {
+    const int n = pn.index;
+    r_.outputs[n] = std::move(outs);
+    for (const auto& in : pn.inputs)
+      if (in.node >= 0 && --pending_[in.node] == 0 && !keep_all_ &&
+          im_.plan[im_.position[in.node]].type->output_usage.empty())
+        r_.outputs[in.node].clear();
+    if (!pn.type->output_usage.empty()) r_.maps.set(pn.type->output_usage, r_.outputs[n].at(0));
+    if (!reuse_) return;
+    if (!constant_[n]) {
+      im_.cache.entries.erase(n);
+      return;
+    }
+    // Keep the outputs of constant nodes that something outside the constant part reads (or that are
+    // maps); for the others only their parameters, to know they did not change.
+    bool frontier = !pn.type->output_usage.empty();
+    for (int m : pn.consumers) frontier = frontier || !constant_[m];
+    ReuseCache::Entry& e = im_.cache.entries[n];
+    e.params = std::move(params_[n]);
+    e.outputs = frontier ? r_.outputs[n] : std::vector<at::Tensor>{};
   }
 
   // Independent branches side by side: each worker takes the earliest ready node in plan order and
   // runs it with one intra-op thread (ATen's per-operation threads do not pay on these image sizes).
-  std::vector<int> waiting(N, 0);                                                    // inputs (per edge) still to run
-  std::priority_queue<std::size_t, std::vector<std::size_t>, std::greater<>> ready;  // plan positions
-  for (std::size_t k = 0; k < plan.size(); ++k) {
-    const PlannedNode& pn = plan[k];
-    if (!runs[pn.index]) continue;
-    for (const auto& in : pn.inputs) waiting[pn.index] += in.node >= 0 && runs[in.node];
-    if (waiting[pn.index] == 0) ready.push(k);
-  }
-  std::mutex mu;
-  std::condition_variable cv;
-  std::exception_ptr failure;
-  std::size_t left = to_run;
-  const at::ThreadLocalState tls;  // grad mode, profiler and dispatch state of the caller
-  auto work = [&]() {
-    std::unique_lock<std::mutex> lock(mu);
-    while (true) {
-      cv.wait(lock, [&] { return failure || left == 0 || !ready.empty(); });
-      if (failure || left == 0) return;
-      const PlannedNode& pn = plan[ready.top()];
-      ready.pop();
-      std::vector<at::Tensor> ins = inputs_of(pn);
-      lock.unlock();
-      std::vector<at::Tensor> outs;
-      std::exception_ptr err;
-      try {
-        outs = compute(pn, std::move(ins));
-      } catch (...) {
-        err = std::current_exception();
-      }
-      lock.lock();
-      if (err) {
-        if (!failure) failure = err;
-        cv.notify_all();
-        return;
-      }
-      finish(pn, std::move(outs));
-      --left;
-      for (int m : pn.consumers)
-        if (runs[m] && --waiting[m] == 0) ready.push(static_cast<std::size_t>(position[m]));
-      cv.notify_all();
+  void side_by_side(int workers) {
+    const auto& plan = im_.plan;
+    std::vector<int> waiting(im_.graph.nodes().size(), 0);                             // inputs (per edge) still to run
+    std::priority_queue<std::size_t, std::vector<std::size_t>, std::greater<>> ready;  // plan positions
+    for (std::size_t k = 0; k < plan.size(); ++k) {
+      const PlannedNode& pn = plan[k];
+      if (!runs_[pn.index]) continue;
+      for (const auto& in : pn.inputs) waiting[pn.index] += in.node >= 0 && runs_[in.node];
+      if (waiting[pn.index] == 0) ready.push(k);
     }
-  };
-  core_detail::run_on_workers(workers, [&](int w) {
-    if (w == 0) return work();
-    at::ThreadLocalStateGuard guard(tls);
-    work();
-  });
-  if (failure) std::rethrow_exception(failure);
-  return r;
+    std::mutex mu;
+    std::condition_variable cv;
+    std::exception_ptr failure;
+    std::size_t left = to_run_;
+    auto work = [&]() {
+      std::unique_lock<std::mutex> lock(mu);
+      while (true) {
+        cv.wait(lock, [&] { return failure || left == 0 || !ready.empty(); });
+        if (failure || left == 0) return;
+        const PlannedNode& pn = plan[ready.top()];
+        ready.pop();
+        std::vector<at::Tensor> ins = inputs_of(pn);
+        lock.unlock();
+        std::vector<at::Tensor> outs;
+        std::exception_ptr err;
+        try {
+          outs = compute(pn, std::move(ins));
+        } catch (...) {
+          err = std::current_exception();
+        }
+        lock.lock();
+        if (err && !failure) failure = err;
+        if (err) return cv.notify_all();
+        finish(pn, std::move(outs));
+        --left;
+        for (int m : pn.consumers)
+          if (runs_[m] && --waiting[m] == 0) ready.push(static_cast<std::size_t>(im_.position[m]));
+        cv.notify_all();
+      }
+    };
+    const at::ThreadLocalState tls;  // grad mode, profiler and dispatch state of the caller
+    core_detail::run_on_workers(workers, [&](int w) {
+      if (w == 0) return work();
+      at::ThreadLocalStateGuard guard(tls);
+      work();
+    });
+    if (failure) std::rethrow_exception(failure);
+  }
+
+  const Impl& im_;
+  const EvalOptions& opts_;
+  const bool keep_all_;
+  const std::int64_t B_;
+  const at::ScalarType dtype_;
+  const std::int64_t seed_;
+  std::unique_lock<std::mutex> lock_;
+  const bool reuse_;
+  std::vector<NodeParams> params_;
+  std::vector<char> constant_, same_, runs_, needed_;
+  std::vector<int> pending_;  // consumers still to run, per node (one per edge)
+  std::size_t to_run_ = 0;
+  Run r_;
+};
+
+Evaluator::Impl::Run Evaluator::Impl::run(const EvalOptions& opts, const ParameterSet& overrides, bool keep_all) const {
+  ensure_runtime();
+  if (!power_of_two(opts.resolution) || opts.resolution < 16 || opts.resolution > 4096)
+    throw EvalError(fmt::format("resolution {} is not a power of two from 16 to 4096", opts.resolution));
+  for (const auto& [k, t] : overrides.values)
+    if (!param_index.count(k)) throw EvalError(fmt::format("unknown parameter '{}' (keys are \"node/param\")", k));
+  return Evaluation(*this, opts, overrides, keep_all).run();
 }
 
 // A kernel's own failure (a torch shape error, say) is reported with the node it happened in.
