@@ -251,29 +251,43 @@ inline NodeType make_tile_generator() {
     // results go back into the image. Exact: the pixels left out would add zero (or keep `out` as
     // it is) with zero gradient.
     const bool radial_edge = kind == 2 || kind == 5 || kind == 12 || kind == 13;
-    const at::Tensor Xd = X.detach(), Yd = Y.detach();
+    // The geometry of the tile at neighbour offset (dr, dc) of each pixel given (X, Y and row0 for
+    // all pixels or a subset of P): its row and column, the pixel's offset from the pattern centre
+    // (UV) and the pattern's half sizes (UV).
+    struct TileAt {
+      at::Tensor row, rowi, odd, col, coli, idx, rs, dx, dy, hxu, hyu;
+    };
+    auto tile_at = [&](const at::Tensor& Xs, const at::Tensor& Ys, const at::Tensor& rows, int dr, int dc) {
+      const std::int64_t P = Xs.size(1);
+      TileAt t;
+      t.row = rows + dr;
+      t.rowi = ops::wrap(t.row, fny);
+      t.odd = ops::wrap(t.row, 2.0);
+      at::Tensor rr = rnd_row.expand({B, ny}).gather(1, t.rowi.to(at::kLong).expand({B, P}));
+      at::Tensor xs = Xs - (t.odd * offset + offr * rr);  // (B, P)
+      t.col = at::floor(xs) + dc;
+      t.coli = ops::wrap(t.col, fnx);
+      t.idx = (t.rowi * fnx + t.coli).to(at::kLong).expand({B, P});
+      auto pick = [&](const at::Tensor& tab) { return tab.expand({B, n}).gather(1, t.idx); };
+      t.rs = pick(rnd_s);
+      at::Tensor shrink = scale * (1.0 - srand * t.rs);
+      at::Tensor hx = 0.5 * at::clamp(1.0 - gap_x - gap_xr * pick(rnd_gx), 0.0, 1e9) * (1.0 + mid_x * t.odd) * shrink;
+      at::Tensor hy = 0.5 * at::clamp(1.0 - gap_y - gap_yr * pick(rnd_gy), 0.0, 1e9) * (1.0 + mid_y * t.odd) * shrink;
+      t.dx = (xs - t.col - 0.5 - pr_x * pick(rnd_x)) / fnx;
+      t.dy = (Ys - t.row - 0.5 - pr_y * pick(rnd_y)) / fny;
+      t.hxu = at::clamp(hx / fnx, 1e-6, 1e9);
+      t.hyu = at::clamp(hy / fny, 1e-6, 1e9);
+      return t;
+    };
     // The pixels (flat indices, or undefined for all of them) the tile at offset (dr, dc) may reach.
     auto reached = [&](int dr, int dc) -> std::pair<bool, at::Tensor> {
       at::NoGradGuard no_grad;
-      at::Tensor row = row0 + dr;
-      at::Tensor rowi = ops::wrap(row, fny), odd = ops::wrap(row, 2.0);
-      at::Tensor rr = rnd_row.expand({B, ny}).gather(1, rowi.to(at::kLong).expand({B, R * R}));
-      at::Tensor xs = Xd - (odd * offset.detach() + offr.detach() * rr);
-      at::Tensor col = at::floor(xs) + dc;
-      at::Tensor idx = (rowi * fnx + ops::wrap(col, fnx)).to(at::kLong).expand({B, R * R});
-      auto pick = [&](const at::Tensor& tab) { return tab.expand({B, n}).gather(1, idx); };
-      at::Tensor cdx = (xs - col - 0.5 - pr_x.detach() * pick(rnd_x)) / fnx;  // UV
-      at::Tensor cdy = (Yd - row - 0.5 - pr_y.detach() * pick(rnd_y)) / fny;
-      at::Tensor shrink = scale.detach() * (1.0 - srand.detach() * pick(rnd_s));
-      at::Tensor hx = 0.5 * at::clamp(1.0 - gap_x.detach() - gap_xr.detach() * pick(rnd_gx), 0.0, 1e9) *
-                      (1.0 + mid_x.detach() * odd) * shrink;
-      at::Tensor hy = 0.5 * at::clamp(1.0 - gap_y.detach() - gap_yr.detach() * pick(rnd_gy), 0.0, 1e9) *
-                      (1.0 + mid_y.detach() * odd) * shrink;
-      at::Tensor hxu = at::clamp(hx / fnx, 1e-6, 1e9), hyu = at::clamp(hy / fny, 1e-6, 1e9);
-      at::Tensor grow = radial_edge ? 1.0 + 0.5 * px / at::minimum(hxu, hyu) : at::ones_like(hxu);
+      const TileAt t = tile_at(X, Y, row0, dr, dc);
+      at::Tensor grow = radial_edge ? 1.0 + 0.5 * px / at::minimum(t.hxu, t.hyu) : at::ones_like(t.hxu);
       const double margin = 1.01 * px;
-      at::Tensor hit = rotated ? at::sqrt(cdx * cdx + cdy * cdy) <= at::sqrt(hxu * hxu + hyu * hyu) * grow + margin
-                               : (at::abs(cdx) <= hxu * grow + margin) & (at::abs(cdy) <= hyu * grow + margin);
+      at::Tensor hit =
+          rotated ? at::sqrt(t.dx * t.dx + t.dy * t.dy) <= at::sqrt(t.hxu * t.hxu + t.hyu * t.hyu) * grow + margin
+                  : (at::abs(t.dx) <= t.hxu * grow + margin) & (at::abs(t.dy) <= t.hyu * grow + margin);
       hit = hit.any(0);
       const std::int64_t count = hit.sum().item<std::int64_t>();
       if (count == 0) return {false, at::Tensor()};
@@ -291,25 +305,9 @@ inline NodeType make_tile_generator() {
       auto [any, pix] = reached(dr, dc);
       if (!any) continue;
       const std::int64_t P = pix.defined() ? pix.size(0) : R * R;
-      at::Tensor Xs = subset(X, pix), Ys = subset(Y, pix);
-      at::Tensor row = subset(row0, pix) + dr;
-      at::Tensor rowi = ops::wrap(row, fny);
-      at::Tensor odd = ops::wrap(row, 2.0);
-      at::Tensor rr = rnd_row.expand({B, ny}).gather(1, rowi.to(at::kLong).expand({B, P}));
-      at::Tensor shift = odd * offset + offr * rr;  // (B, P)
-      at::Tensor xs = Xs - shift;
-      at::Tensor col = at::floor(xs) + dc;
-      at::Tensor coli = ops::wrap(col, fnx);
-      at::Tensor idx = (rowi * fnx + coli).to(at::kLong).expand({B, P});
-      auto pick = [&](const at::Tensor& tab) { return tab.expand({B, n}).gather(1, idx); };
-      at::Tensor rs = pick(rnd_s);
-      at::Tensor shrink = scale * (1.0 - srand * rs);
-      at::Tensor hx = 0.5 * at::clamp(1.0 - gap_x - gap_xr * pick(rnd_gx), 0.0, 1e9) * (1.0 + mid_x * odd) * shrink;
-      at::Tensor hy = 0.5 * at::clamp(1.0 - gap_y - gap_yr * pick(rnd_gy), 0.0, 1e9) * (1.0 + mid_y * odd) * shrink;
-      // Offsets from the pattern centre in UV, rotated into the pattern frame.
-      at::Tensor dx = (xs - col - 0.5 - pr_x * pick(rnd_x)) / fnx;
-      at::Tensor dy = (Ys - row - 0.5 - pr_y * pick(rnd_y)) / fny;
-      at::Tensor hxu = at::clamp(hx / fnx, 1e-6, 1e9), hyu = at::clamp(hy / fny, 1e-6, 1e9);
+      const TileAt t = tile_at(subset(X, pix), subset(Y, pix), subset(row0, pix), dr, dc);
+      const at::Tensor &odd = t.odd, &rs = t.rs, &dx = t.dx, &dy = t.dy, &hxu = t.hxu, &hyu = t.hyu;
+      auto pick = [&](const at::Tensor& tab) { return tab.expand({B, n}).gather(1, t.idx); };
       at::Tensor theta = rot + rot_r * pick(rnd_rot);
       auto shape_at = [&](const at::Tensor& th) {
         at::Tensor cs = at::cos(th), sn = at::sin(th);
@@ -344,7 +342,7 @@ inline NodeType make_tile_generator() {
       at::Tensor lr = by_number ? pick(number) : by_scale ? 1.0 - rs : pick(rnd_l);
       lr = at::clamp((lr - 0.5) * (1.0 + 4.0 * lum_con) + 0.5, 0.0, 1.0);
       at::Tensor keep = 1.0 - ops::soft_pick(rmask, pick(rnd_mask));
-      at::Tensor colp = ops::wrap(coli, 2.0), rowp = ops::wrap(rowi, 2.0);
+      at::Tensor colp = ops::wrap(t.coli, 2.0), rowp = ops::wrap(t.rowi, 2.0);
       if (checker) keep = keep * (1.0 - ops::wrap(colp + rowp, 2.0));
       if (hmask) keep = keep * (1.0 - rowp);
       if (vmask) keep = keep * (1.0 - colp);
